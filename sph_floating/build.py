@@ -1,0 +1,186 @@
+"""Case -> Scene: particle groups and the components the case names, nothing else."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .case.models import Case
+from .geometry import Solid, distance_to_solid_surface, lattice
+
+FLUID, BOUNDARY = 0, 1
+
+
+@dataclass
+class Group:
+    """A contiguous slice of the global particle arrays, written as one output group."""
+
+    name: str
+    start: int
+    stop: int
+    kind: int  # FLUID or BOUNDARY
+
+    @property
+    def size(self) -> int:
+        return self.stop - self.start
+
+
+@dataclass
+class Scene:
+    case: Case
+    dx: float
+    h: float
+    rho0: float
+    c0: float
+    b: float  # Tait stiffness rho0 c0^2 / 7
+    gravity: float
+    speed_estimate: float
+    x: np.ndarray
+    v: np.ndarray
+    rho: np.ndarray
+    m: np.ndarray
+    wall_acc: np.ndarray  # acceleration of boundary particles (for the Adami pressure)
+    n_fluid: int
+    groups: list[Group]
+    grid_lower: tuple[float, float]
+    grid_upper: tuple[float, float]
+    bodies: list = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def n_particles(self) -> int:
+        return len(self.x)
+
+    @property
+    def components(self) -> list[str]:
+        parts = ["fluid", "tank walls"]
+        if self.case.numerics.density_diffusion:
+            parts.append(f"delta-SPH (delta = {self.case.numerics.density_diffusion})")
+        parts += [f"body '{b.name}' ({b.spec.shape.kind}, {b.spec.motion})" for b in self.bodies]
+        return parts
+
+    def group(self, name: str) -> Group:
+        return next(g for g in self.groups if g.name == name)
+
+
+def wall_layer_count(case: Case) -> int:
+    n = case.numerics.wall_layers
+    return n if n is not None else int(math.ceil(2.0 * case.numerics.h_over_dx - 1e-9))
+
+
+def estimate_speed(case: Case) -> float:
+    """Largest expected flow speed: the Ritter front of a collapsing column, 2 sqrt(g H), and
+    each body's initial speed plus its free-fall speed down to the water."""
+    g = case.fluid.gravity
+    depth = max(b.z[1] - b.z[0] for b in case.fluid.blocks)
+    water_top = max(b.z[1] for b in case.fluid.blocks)
+    speed = 2.0 * math.sqrt(g * depth)
+    for body in (case.bodies or {}).values():
+        if body.motion == "prescribed":
+            u = math.hypot(*body.prescribed.velocity)
+        else:
+            u = math.hypot(*body.velocity) + math.sqrt(2.0 * g * max(0.0, body.position[1] - water_top))
+        speed = max(speed, u)
+    return max(speed, 1e-3)
+
+
+def tank_walls(case: Case, dx: float, n: int) -> np.ndarray:
+    """Layers of boundary particles under the bottom and outside both side walls."""
+    L, H = case.tank.length, case.tank.height
+    t = n * dx
+    nx = max(1, int(round(L / dx)))
+    sx = L / nx
+    bottom = lattice(0.0, L, -t, 0.0, sx)
+    left = lattice(-n * sx, 0.0, -t, H, sx)
+    right = lattice(L, L + n * sx, -t, H, sx)
+    return np.concatenate([left, bottom, right])
+
+
+def build_scene(case: Case) -> Scene:
+    num, fl = case.numerics, case.fluid
+    dx = num.dx
+    h = num.h_over_dx * dx
+    n_layers = wall_layer_count(case)
+    rho0, g = fl.density, fl.gravity
+    speed = estimate_speed(case)
+    c0 = 10.0 * speed if fl.sound_speed == "auto" else float(fl.sound_speed)
+    b = rho0 * c0 * c0 / 7.0
+    warnings: list[str] = []
+    if c0 < 10.0 * speed:
+        warnings.append(f"fluid.sound_speed: c0 = {c0:g} m/s is below 10 x the expected flow speed {speed:.3g} m/s (Mach > 0.1 likely)")
+
+    bodies = []
+    if case.bodies:
+        from .components.body import RigidBody  # only cases with bodies import body code
+
+        bodies = [RigidBody.build(name, spec, dx, n_layers) for name, spec in case.bodies.items()]
+
+    # fluid: lattice in every block, minus points inside or closer than dx/2 to a solid
+    fluid_parts, top_of = [], []
+    for blk in case.fluid.blocks:
+        pts = lattice(blk.x[0], blk.x[1], blk.z[0], blk.z[1], dx)
+        fluid_parts.append(pts)
+        top_of.append(np.full(len(pts), blk.z[1]))
+    xf = np.concatenate(fluid_parts)
+    surface_z = np.concatenate(top_of)
+    solids = [_world_solid(body, body.initial_state()[0]) for body in bodies]
+    if solids:
+        keep = np.ones(len(xf), bool)
+        for solid in solids:
+            keep &= ~solid.contains(xf)
+            keep &= distance_to_solid_surface(xf, solid) > 0.5 * dx * (1 - 1e-6)
+        xf, surface_z = xf[keep], surface_z[keep]
+    n_fluid = len(xf)
+    if n_fluid == 0:
+        raise ValueError("fluid.blocks: no fluid particle remains after removing those inside solids")
+
+    # hydrostatic start: p = rho0 g (z_surface - z), rho from the inverse Tait law, m = rho dx^2
+    p_hydro = rho0 * g * np.maximum(surface_z - xf[:, 1], 0.0)
+    rho_f = rho0 * (1.0 + p_hydro / b) ** (1.0 / 7.0)
+
+    walls = tank_walls(case, dx, n_layers)
+    groups = [Group("fluid", 0, n_fluid, FLUID), Group("walls", n_fluid, n_fluid + len(walls), BOUNDARY)]
+    x_parts = [xf, walls]
+    cursor = n_fluid + len(walls)
+    v_parts = [np.zeros_like(xf), np.zeros_like(walls)]
+    for body in bodies:
+        q, qdot = body.initial_state()
+        pos, vel, _ = body.kinematics(body.local_particles, q, qdot, np.zeros(3))
+        body.start, body.stop = cursor, cursor + len(pos)
+        groups.append(Group(body.name, body.start, body.stop, BOUNDARY))
+        x_parts.append(pos)
+        v_parts.append(vel)
+        cursor = body.stop
+    x = np.ascontiguousarray(np.concatenate(x_parts))
+    v = np.ascontiguousarray(np.concatenate(v_parts))
+    n = len(x)
+    rho = np.full(n, rho0)
+    rho[:n_fluid] = rho_f
+    m = np.full(n, rho0 * dx * dx)
+    m[:n_fluid] = rho_f * dx * dx
+    wall_acc = np.zeros((n, 2))
+    for body in bodies:
+        wall_acc[body.start:body.stop] = body.free_fall_acceleration(g)[:2]
+
+    depth = max(bl.z[1] - bl.z[0] for bl in case.fluid.blocks)
+    if depth / dx < 10:
+        warnings.append(f"numerics.dx: only {depth / dx:.1f} particles across the water depth (10 or more recommended)")
+
+    margin = n_layers * dx + 2 * h
+    top = max(case.tank.height, float(x[:, 1].max())) + 0.5 * case.tank.height + 2 * h
+    lower = (-margin, -margin)
+    upper = (case.tank.length + margin, top)
+    return Scene(case, dx, h, rho0, c0, b, g, speed, x, v, rho, m, wall_acc, n_fluid, groups,
+                 lower, upper, bodies, warnings)
+
+
+def _world_solid(body, q) -> Solid:
+    from .components.body import body_solid
+
+    pieces = []
+    for piece in body_solid(body.spec).pieces:
+        pos, _, _ = body.kinematics(piece - body.props.cog_shape, q, np.zeros(3), np.zeros(3))
+        pieces.append(pos)
+    return Solid(tuple(pieces))

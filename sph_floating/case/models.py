@@ -1,0 +1,229 @@
+"""Case file format: pydantic models, pure data (no numba, no numpy state).
+
+Every field has a description and bounds; unknown keys are rejected. Optional components
+(bodies, wavemaker, beach, gauges) are `None` when absent and then cost nothing downstream.
+Units are SI; x is horizontal, z vertical (up), angles in degrees counter-clockwise.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+# Size limits keep a typo from asking for 1e12 particles.
+MAX_LENGTH = 1.0e3
+MAX_PARTICLES = 5_000_000
+
+Length = Annotated[float, Field(gt=0.0, le=MAX_LENGTH, allow_inf_nan=False)]
+Coord = Annotated[float, Field(ge=-MAX_LENGTH, le=MAX_LENGTH, allow_inf_nan=False)]
+Point = tuple[Coord, Coord]
+
+
+class Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+
+class Tank(Model):
+    """Rectangular tank [0, length] x [0, height] with free-slip walls left, right and bottom."""
+
+    length: Length = Field(description="Inner length of the tank [m].")
+    height: Length = Field(description="Height of the side walls [m]; the top is open.")
+
+
+class FluidBlock(Model):
+    """A rectangle of water at rest, filled on a square lattice of spacing numerics.dx."""
+
+    x: Point = Field(description="Horizontal extent [x_min, x_max] of the block [m].")
+    z: Point = Field(description="Vertical extent [z_min, z_max] of the block [m].")
+
+    @field_validator("x", "z")
+    @classmethod
+    def _ordered(cls, v: Point) -> Point:
+        if not v[1] > v[0]:
+            raise ValueError(f"must be [min, max] with max > min, got {list(v)}")
+        return v
+
+
+class Fluid(Model):
+    density: float = Field(1000.0, gt=1.0, le=1.0e5, description="Reference density rho0 [kg/m^3].")
+    sound_speed: Union[Annotated[float, Field(gt=0.0, le=1.0e4)], Literal["auto"]] = Field(
+        "auto",
+        description="Numerical sound speed c0 [m/s], or 'auto': 10 x the largest expected flow "
+        "speed of the scene (Mach < 0.1).",
+    )
+    gravity: float = Field(9.81, ge=0.0, le=100.0, description="Gravitational acceleration [m/s^2], along -z.")
+    blocks: list[FluidBlock] = Field(min_length=1, max_length=100, description="Rectangles of water at rest at t = start.")
+
+
+class Numerics(Model):
+    dx: float = Field(gt=0.0, le=10.0, allow_inf_nan=False, description="Initial particle spacing [m].")
+    h_over_dx: float = Field(1.3, ge=1.0, le=2.5, description="Smoothing length h / dx (kernel support 2h).")
+    cfl: float = Field(
+        0.5, gt=0.0, le=1.5,
+        description="Acoustic CFL number: dt <= cfl * h / (c0 + |v|max). The default keeps a margin "
+        "below the largest stable value measured for SSP-RK3 (see README).",
+    )
+    force_cfl: float = Field(0.25, gt=0.0, le=1.0, description="Force limit: dt <= force_cfl * sqrt(h / |a|max).")
+    viscosity_alpha: float = Field(0.02, ge=0.0, le=1.0, description="Monaghan artificial viscosity alpha (fluid-fluid pairs).")
+    density_diffusion: float | None = Field(
+        None, gt=0.0, le=1.0,
+        description="delta of the delta-SPH density diffusion term (Molteni & Colagrossi 2009), "
+        "e.g. 0.1; absent means no diffusion term.",
+    )
+    wall_layers: int | None = Field(None, ge=1, le=10, description="Layers of boundary particles; default covers the kernel support 2h.")
+
+
+class Time(Model):
+    start: float = Field(0.0, ge=0.0, le=1.0e6, description="Simulated time at the initial state [s].")
+    t_end: float = Field(gt=0.0, le=1.0e6, allow_inf_nan=False, description="Simulated time at which the run stops [s].")
+    output_every: float = Field(gt=0.0, le=1.0e6, allow_inf_nan=False, description="Interval between snapshots [s]; steps are shortened to land on them.")
+    series_every: int = Field(10, ge=1, le=100_000, description="Write the global diagnostics series every this many steps.")
+    dt_max: float | None = Field(None, gt=0.0, le=10.0, description="Optional upper bound on the time step [s].")
+
+
+class Output(Model):
+    vtu: bool = Field(True, description="Write VTU snapshots and .pvd collections for ParaView.")
+
+
+# --- bodies -----------------------------------------------------------------------------------
+
+
+class WedgeShape(Model):
+    """Symmetric wedge, keel at the shape origin, deck (top) horizontal."""
+
+    kind: Literal["wedge"]
+    deadrise_deg: float = Field(gt=1.0, lt=80.0, description="Deadrise angle beta between each side and the horizontal [deg].")
+    breadth: Length = Field(description="Breadth of the deck [m].")
+
+    def vertices(self) -> list[tuple[float, float]]:
+        half = 0.5 * self.breadth
+        top = half * math.tan(math.radians(self.deadrise_deg))
+        return [(0.0, 0.0), (half, top), (-half, top)]
+
+
+class BoxShape(Model):
+    """Rectangle centred on the shape origin."""
+
+    kind: Literal["box"]
+    width: Length = Field(description="Width along x [m].")
+    height: Length = Field(description="Height along z [m].")
+
+    def vertices(self) -> list[tuple[float, float]]:
+        w, h = 0.5 * self.width, 0.5 * self.height
+        return [(-w, -h), (w, -h), (w, h), (-w, h)]
+
+
+class Opening(Model):
+    wall: Literal["left", "right", "bottom", "top"] = Field(description="Which wall the opening pierces.")
+    center: Coord = Field(0.0, description="Centre of the opening along that wall, from the wall's middle [m].")
+    width: Length = Field(description="Width of the opening [m].")
+
+
+class PiercedBoxShape(Model):
+    """Square-section hollow box (outer minus inner rectangle) centred on the shape origin,
+    with openings through its walls."""
+
+    kind: Literal["pierced_box"]
+    outer_width: Length = Field(description="Outer width L_E [m].")
+    outer_height: Length = Field(description="Outer height [m].")
+    inner_width: Length = Field(description="Inner width L_I [m].")
+    inner_height: Length = Field(description="Inner height [m].")
+    openings: list[Opening] = Field(default_factory=list, max_length=8, description="Openings through the walls.")
+
+    @model_validator(mode="after")
+    def _inner_fits(self) -> "PiercedBoxShape":
+        if self.inner_width >= self.outer_width or self.inner_height >= self.outer_height:
+            raise ValueError("inner rectangle must be smaller than the outer one")
+        return self
+
+
+class PolygonShape(Model):
+    kind: Literal["polygon"]
+    vertices_xz: list[Point] = Field(min_length=3, max_length=1000, description="Vertices of a simple polygon in the shape frame, any orientation [m].")
+
+    def vertices(self) -> list[tuple[float, float]]:
+        return [tuple(v) for v in self.vertices_xz]
+
+
+Shape = Annotated[Union[WedgeShape, BoxShape, PiercedBoxShape, PolygonShape], Field(discriminator="kind")]
+
+
+class PointMass(Model):
+    mass: float = Field(gt=0.0, le=1.0e7, description="Mass per unit span [kg/m].")
+    position: Point = Field(description="Position in the shape frame [m].")
+
+
+class PrescribedMotion(Model):
+    velocity: Point = Field((0.0, 0.0), description="Constant velocity (vx, vz) of the centre of gravity [m/s].")
+    omega: float = Field(0.0, ge=-1e3, le=1e3, description="Constant angular velocity [rad/s].")
+
+
+class Body(Model):
+    """A rigid 2D body: a moving free-slip wall for the fluid, loaded by the pressure on its outline."""
+
+    shape: Shape
+    density: float | None = Field(None, gt=0.0, le=1.0e5, description="Solid density [kg/m^3] (give density or mass).")
+    mass: float | None = Field(None, gt=0.0, le=1.0e8, description="Mass per unit span [kg/m], point masses excluded.")
+    inertia: float | None = Field(None, gt=0.0, le=1.0e9, description="Moment of inertia about the centre of gravity [kg m^2/m], point masses included; default from the exact geometry.")
+    point_masses: list[PointMass] = Field(default_factory=list, max_length=100, description="Point masses fixed to the body.")
+    position: Point = Field(description="Initial position of the centre of gravity (point masses included) [m].")
+    angle_deg: float = Field(0.0, ge=-360.0, le=360.0, description="Initial angle of the body, counter-clockwise [deg].")
+    velocity: Point = Field((0.0, 0.0), description="Initial velocity of the centre of gravity [m/s].")
+    omega: float = Field(0.0, ge=-1e3, le=1e3, description="Initial angular velocity, counter-clockwise [rad/s].")
+    motion: Literal["free", "fixed", "prescribed"] = Field("free", description="free: moves under fluid loads and gravity; fixed: does not move; prescribed: moves with `prescribed`.")
+    free_dofs: list[Literal["x", "z", "angle"]] = Field(["x", "z", "angle"], description="Degrees of freedom a free body may use; e.g. [z] for heave only.")
+    prescribed: PrescribedMotion | None = Field(None, description="Kinematics of a prescribed body.")
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "Body":
+        if (self.density is None) == (self.mass is None):
+            raise ValueError("give exactly one of density or mass")
+        if self.motion == "prescribed" and self.prescribed is None:
+            raise ValueError("motion: prescribed needs a `prescribed` section")
+        return self
+
+
+class Case(Model):
+    name: str = Field(min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$", description="Case name, used for the run directory.")
+    description: str = Field("", max_length=10_000, description="Free text: what the case is and where its numbers come from.")
+    tank: Tank
+    fluid: Fluid
+    numerics: Numerics
+    time: Time
+    output: Output = Field(default_factory=Output)
+    bodies: dict[Annotated[str, Field(pattern=r"^[A-Za-z][A-Za-z0-9_]*$", max_length=40)], Body] | None = Field(
+        None, description="Rigid bodies by name; absent means no body code is built or run."
+    )
+
+    @model_validator(mode="after")
+    def _physics(self) -> "Case":
+        dx, L, H = self.numerics.dx, self.tank.length, self.tank.height
+        tol = 1e-9
+        for i, b in enumerate(self.fluid.blocks):
+            if b.x[0] < -tol or b.x[1] > L + tol or b.z[0] < -tol or b.z[1] > H + tol:
+                raise ValueError(
+                    f"fluid.blocks.{i}: block x={list(b.x)}, z={list(b.z)} lies outside the tank "
+                    f"[0, {L}] x [0, {H}]"
+                )
+        depth = max(b.z[1] - b.z[0] for b in self.fluid.blocks)
+        if depth / dx < 5:
+            raise ValueError(
+                f"numerics.dx: {dx} gives only {depth / dx:.1f} particles across the water depth "
+                f"{depth} (at least 5 needed, 10 or more recommended)"
+            )
+        if self.time.t_end <= self.time.start:
+            raise ValueError(f"time.t_end: {self.time.t_end} must be greater than time.start {self.time.start}")
+        n_est = sum((b.x[1] - b.x[0]) * (b.z[1] - b.z[0]) for b in self.fluid.blocks) / dx**2
+        n_est += 2 * (L + 2 * H) / dx * 3
+        if n_est > MAX_PARTICLES:
+            raise ValueError(
+                f"numerics.dx: {dx} asks for about {n_est:.3g} particles, more than the limit {MAX_PARTICLES}"
+            )
+        if self.bodies:
+            for name, body in self.bodies.items():
+                x, z = body.position
+                if not (0.0 < x < L) or z < 0.0:
+                    raise ValueError(f"bodies.{name}.position: {list(body.position)} is outside the tank [0, {L}] x [0, ...]")
+        return self

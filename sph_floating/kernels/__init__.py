@@ -1,0 +1,1 @@
+"""Numba kernels: pure functions over flat float64 arrays, parallel and cached."""

@@ -1,0 +1,220 @@
+"""Fluid rates of change and the boundary pressure, over one cell list of all particles.
+
+Particles 0..nf-1 are fluid, nf..n-1 boundary (tank walls, piston, bodies). Boundary
+particles carry the velocity and acceleration of the wall they belong to.
+"""
+
+import numpy as np
+from numba import njit, prange
+
+from .smoothing import kernel_dwdr, kernel_w
+
+
+@njit(inline="always", cache=True)
+def _cell_of(px, pz, origin_x, origin_z, cell_size, ncx, ncz):
+    cx = min(max(int(np.floor((px - origin_x) / cell_size)), 0), ncx - 1)
+    cz = min(max(int(np.floor((pz - origin_z) / cell_size)), 0), ncz - 1)
+    return cx, cz
+
+
+@njit(parallel=True, cache=True)
+def tait_pressure(rho, rho0, b, p):
+    """Tait equation of state, gamma = 7: p = B ((rho / rho0)^7 - 1), B = rho0 c0^2 / 7."""
+    for i in prange(rho.shape[0]):
+        r = rho[i] / rho0
+        r2 = r * r
+        p[i] = b * (r2 * r2 * r2 * r - 1.0)
+
+
+@njit(parallel=True, cache=True)
+def tait_density(p, rho0, b, rho):
+    """Inverse Tait: rho = rho0 (1 + p / B)^(1/7); the base is floored so strong tension stays finite."""
+    for i in prange(p.shape[0]):
+        rho[i] = rho0 * max(1.0 + p[i] / b, 1e-7) ** (1.0 / 7.0)
+
+
+@njit(parallel=True, cache=True)
+def extrapolate_pressure(tx, ta, x, rho, p, nf, h, gx, gz,
+                         origin_x, origin_z, cell_size, ncx, ncz, cell_start, sorted_index,
+                         out_p, out_wsum):
+    """Pressure at target points (boundary particles, body surface points) from the fluid
+    (Adami, Hu & Adams 2012):
+        p_t = [sum_f p_f W_tf + (g - a_t) . sum_f rho_f (x_t - x_f) W_tf] / sum_f W_tf
+    The (g - a_t) term carries hydrostatics and the wall's acceleration. No fluid neighbour: 0.
+    Negative values are clipped to 0: walls never pull on the fluid."""
+    r2max = 4.0 * h * h
+    for t in prange(tx.shape[0]):
+        px = tx[t, 0]
+        pz = tx[t, 1]
+        cx, cz = _cell_of(px, pz, origin_x, origin_z, cell_size, ncx, ncz)
+        wsum = 0.0
+        pw = 0.0
+        rwx = 0.0
+        rwz = 0.0
+        for gzc in range(max(cz - 1, 0), min(cz + 2, ncz)):
+            for gxc in range(max(cx - 1, 0), min(cx + 2, ncx)):
+                c = gzc * ncx + gxc
+                for k in range(cell_start[c], cell_start[c + 1]):
+                    j = sorted_index[k]
+                    if j >= nf:
+                        continue
+                    dx = px - x[j, 0]
+                    dz = pz - x[j, 1]
+                    r2 = dx * dx + dz * dz
+                    if r2 >= r2max:
+                        continue
+                    w = kernel_w(np.sqrt(r2), h)
+                    wsum += w
+                    pw += p[j] * w
+                    rwx += rho[j] * dx * w
+                    rwz += rho[j] * dz * w
+        out_wsum[t] = wsum
+        if wsum > 0.0:
+            # a wall does not hold the water in tension: the fluid separates instead
+            out_p[t] = max((pw + (gx - ta[t, 0]) * rwx + (gz - ta[t, 1]) * rwz) / wsum, 0.0)
+        else:
+            out_p[t] = 0.0
+
+
+@njit(inline="always", cache=True)
+def _momentum_pair(i, j, nf, dx, dz, r2, x, v, rho, p, m, h, alpha, c0, pi_over_rho2):
+    """Returns (m_j * coefficient, v_ij.grad W, dwdr / r) for pair (i, j):
+    dv_i/dt -= m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
+    with Monaghan's Pi_ij = -alpha c0 mu_ij / rho_ij, mu_ij = h v_ij.r_ij / (r^2 + 0.01 h^2),
+    for approaching fluid pairs only (walls are free-slip). Against a wall the pair term uses
+    max(p_i, 0): walls repel or do nothing, never attract."""
+    r = np.sqrt(r2)
+    f = kernel_dwdr(r, h) / r
+    vx = v[i, 0] - v[j, 0]
+    vz = v[i, 1] - v[j, 1]
+    vdotr = vx * dx + vz * dz
+    if j < nf:
+        coef = pi_over_rho2 + p[j] / (rho[j] * rho[j])
+        if vdotr < 0.0:
+            mu = h * vdotr / (r2 + 0.01 * h * h)
+            coef -= alpha * c0 * mu / (0.5 * (rho[i] + rho[j]))
+    else:
+        # fluid-wall pair: a particle in tension is not sucked into the wall
+        coef = max(pi_over_rho2, 0.0) + p[j] / (rho[j] * rho[j])
+    return m[j] * coef, vdotr * f, f
+
+
+@njit(parallel=True, cache=True)
+def fluid_rates(nf, x, v, rho, p, m, h, alpha, c0, gx, gz,
+                origin_x, origin_z, cell_size, ncx, ncz, cell_start, sorted_index,
+                acc, drho):
+    """Weakly-compressible Euler equations, symmetric SPH form:
+        dv_i/dt   = g - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
+        drho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij"""
+    r2max = 4.0 * h * h
+    for i in prange(nf):
+        px = x[i, 0]
+        pz = x[i, 1]
+        pi_over_rho2 = p[i] / (rho[i] * rho[i])
+        cx, cz = _cell_of(px, pz, origin_x, origin_z, cell_size, ncx, ncz)
+        ax = 0.0
+        az = 0.0
+        dr = 0.0
+        for gzc in range(max(cz - 1, 0), min(cz + 2, ncz)):
+            for gxc in range(max(cx - 1, 0), min(cx + 2, ncx)):
+                c = gzc * ncx + gxc
+                for k in range(cell_start[c], cell_start[c + 1]):
+                    j = sorted_index[k]
+                    dx = px - x[j, 0]
+                    dz = pz - x[j, 1]
+                    r2 = dx * dx + dz * dz
+                    if r2 >= r2max or j == i:
+                        continue
+                    mc, vgrad, f = _momentum_pair(i, j, nf, dx, dz, r2, x, v, rho, p, m, h, alpha, c0, pi_over_rho2)
+                    ax -= mc * f * dx
+                    az -= mc * f * dz
+                    dr += m[j] * vgrad
+        acc[i, 0] = ax + gx
+        acc[i, 1] = az + gz
+        drho[i] = dr
+
+
+@njit(parallel=True, cache=True)
+def fluid_rates_delta(nf, x, v, rho, p, m, h, alpha, c0, gx, gz,
+                      origin_x, origin_z, cell_size, ncx, ncz, cell_start, sorted_index,
+                      acc, drho, delta, rho0):
+    """fluid_rates plus delta-SPH density diffusion (Molteni & Colagrossi 2009) between fluid
+    particles, with the hydrostatic part of the density difference removed (Fourtakas 2019):
+        drho_i/dt += 2 delta h c0 sum_j [(rho_j - rho_i) - rho0 g.(x_j - x_i) / c0^2]
+                       (x_j - x_i).grad_i W_ij / |x_ij|^2 V_j"""
+    r2max = 4.0 * h * h
+    dcoef = 2.0 * delta * h * c0
+    hydro = rho0 / (c0 * c0)
+    for i in prange(nf):
+        px = x[i, 0]
+        pz = x[i, 1]
+        pi_over_rho2 = p[i] / (rho[i] * rho[i])
+        cx, cz = _cell_of(px, pz, origin_x, origin_z, cell_size, ncx, ncz)
+        ax = 0.0
+        az = 0.0
+        dr = 0.0
+        diff = 0.0
+        for gzc in range(max(cz - 1, 0), min(cz + 2, ncz)):
+            for gxc in range(max(cx - 1, 0), min(cx + 2, ncx)):
+                c = gzc * ncx + gxc
+                for k in range(cell_start[c], cell_start[c + 1]):
+                    j = sorted_index[k]
+                    dx = px - x[j, 0]
+                    dz = pz - x[j, 1]
+                    r2 = dx * dx + dz * dz
+                    if r2 >= r2max or j == i:
+                        continue
+                    mc, vgrad, f = _momentum_pair(i, j, nf, dx, dz, r2, x, v, rho, p, m, h, alpha, c0, pi_over_rho2)
+                    ax -= mc * f * dx
+                    az -= mc * f * dz
+                    dr += m[j] * vgrad
+                    if j < nf:
+                        # (x_j - x_i).grad_i W / r^2 = -f ; g.(x_j - x_i) = -g.(dx, dz)
+                        drho_dyn = (rho[j] - rho[i]) + hydro * (gx * dx + gz * dz)
+                        diff -= drho_dyn * f * m[j] / rho[j]
+        acc[i, 0] = ax + gx
+        acc[i, 1] = az + gz
+        drho[i] = dr + dcoef * diff
+
+
+@njit(parallel=True, cache=True)
+def rk_stage(out, y0, dydt, a, b, dt):
+    """One Shu-Osher stage in place, on flat arrays: out = a * y0 + b * (out + dt * dydt)."""
+    for k in prange(out.shape[0]):
+        out[k] = a * y0[k] + b * (out[k] + dt * dydt[k])
+
+
+@njit(parallel=True, cache=True)
+def max_norm(vec):
+    """max_i |vec_i| over rows of an (n, 2) array."""
+    best = 0.0
+    for i in prange(vec.shape[0]):
+        s = vec[i, 0] * vec[i, 0] + vec[i, 1] * vec[i, 1]
+        best = max(best, s)
+    return np.sqrt(best)
+
+
+@njit(parallel=True, cache=True)
+def max_abs_deviation(rho, rho0):
+    """max_i |rho_i / rho0 - 1|."""
+    best = 0.0
+    for i in prange(rho.shape[0]):
+        best = max(best, abs(rho[i] / rho0 - 1.0))
+    return best
+
+
+@njit(parallel=True, cache=True)
+def kinetic_energy(v, m):
+    e = 0.0
+    for i in prange(v.shape[0]):
+        e += 0.5 * m[i] * (v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1])
+    return e
+
+
+@njit(parallel=True, cache=True)
+def count_nonfinite(a):
+    n = 0
+    for k in prange(a.shape[0]):
+        if not np.isfinite(a[k]):
+            n += 1
+    return n

@@ -1,0 +1,68 @@
+"""The time loop. Side effects (output, progress, checks) are callbacks on schedules."""
+
+from __future__ import annotations
+
+import math
+import time
+
+from .build import Scene
+from .integrator import SSPRK3, TimeStepControl
+from .solver import FluidSystem
+
+
+class InstabilityError(RuntimeError):
+    """A run went unstable; the message names the likely cause and the fix."""
+
+
+class Simulation:
+    def __init__(self, scene: Scene):
+        self.scene = scene
+        case = scene.case
+        components = []
+        self.bodies = None
+        if scene.bodies:
+            from .components.coupling import BodyCoupling
+
+            self.bodies = BodyCoupling(scene.bodies, scene.gravity)
+            components.append(self.bodies)
+        self.system = FluidSystem(scene, components)
+        self.stepper = SSPRK3(self.system)
+        self.dt_control = TimeStepControl(self.system, case.numerics, case.time.dt_max)
+        self.t = case.time.start
+        self.t_end = case.time.t_end
+        self.step = 0
+        self.dt = math.nan
+        self.min_dt = math.inf
+        self.limiter_steps: dict[str, int] = {}
+        self.callbacks: list[tuple[object, object]] = []
+        self.loop_wall = 0.0
+
+    def add_callback(self, schedule, fn) -> None:
+        self.callbacks.append((schedule, fn))
+
+    def _choose_dt(self) -> float:
+        dt = self.dt_control()
+        self.min_dt = min(self.min_dt, dt)
+        self.limiter_steps[self.dt_control.limiter] = self.limiter_steps.get(self.dt_control.limiter, 0) + 1
+        remaining = min([self.t_end] + [s.next_time() for s, _ in self.callbacks]) - self.t
+        if remaining <= dt:
+            return remaining  # land exactly on the output time
+        if remaining < 2.0 * dt:
+            return 0.5 * remaining  # two equal steps rather than one and a sliver
+        return dt
+
+    def run(self) -> None:
+        tol = 1e-12 * max(1.0, abs(self.t_end))
+        start = time.perf_counter()
+        try:
+            while self.t < self.t_end - tol:
+                self.dt = self.stepper.step(self.t, self._choose_dt)
+                if not self.dt > 0.0:
+                    raise InstabilityError("time step collapsed to zero")
+                self.t += self.dt
+                self.step += 1
+                for schedule, fn in self.callbacks:
+                    if schedule.due(self):
+                        fn(self)
+        finally:
+            self.loop_wall += time.perf_counter() - start

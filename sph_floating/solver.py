@@ -1,0 +1,90 @@
+"""The right-hand side of the coupled system: fluid particles plus whatever moves the walls.
+
+The state is a list of arrays integrated together by the RK3 stepper:
+    fluid x, v, rho   (views into the global particle arrays)
+    + the state arrays of each component that has an ODE (bodies: q, qdot).
+Components (bodies, wavemakers) are objects with `place(t)` (set their boundary particles'
+position, velocity and acceleration) and optionally `after_fluid(t)` (loads, their own rates).
+A scene without them has none and pays nothing.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .build import Scene
+from .kernels import fluid as fk
+from .kernels.neighbours import CellGrid
+
+
+class FluidSystem:
+    def __init__(self, scene: Scene, components: list | None = None):
+        self.scene = scene
+        s = scene
+        nf = s.n_fluid
+        self.nf = nf
+        self.x, self.v, self.rho, self.m = s.x, s.v, s.rho, s.m
+        self.wall_acc = s.wall_acc
+        self.p = np.zeros(s.n_particles)
+        self.acc = np.zeros((nf, 2))
+        self.drho = np.zeros(nf)
+        self.wall_wsum = np.zeros(s.n_particles - nf)
+        self.grid = CellGrid(s.grid_lower, s.grid_upper, 2.0 * s.h, s.n_particles)
+        self.gravity = (0.0, -s.gravity)
+        num = s.case.numerics
+        self.alpha = num.viscosity_alpha
+        delta = num.density_diffusion
+        if delta:
+            self._fluid_rates = lambda *a: fk.fluid_rates_delta(*a, delta, s.rho0)
+        else:
+            self._fluid_rates = fk.fluid_rates
+        self.components = list(components or [])
+        self.state = [self.x[:nf], self.v[:nf], self.rho[:nf]]
+        self.rates = [self.v[:nf], self.acc, self.drho]
+        for comp in self.components:
+            self.state += comp.state
+            self.rates += comp.rates
+        self.fresh = False  # rates belong to the current state
+        self.n_evaluations = 0
+
+    def evaluate(self, t: float) -> None:
+        s, nf = self.scene, self.nf
+        for comp in self.components:
+            comp.place(t, self)
+        self.grid.update(self.x)
+        fk.tait_pressure(self.rho[:nf], s.rho0, s.b, self.p[:nf])
+        if s.n_particles > nf:
+            fk.extrapolate_pressure(self.x[nf:], self.wall_acc[nf:], self.x, self.rho, self.p, nf, s.h,
+                                    *self.gravity, *self.grid.args, self.p[nf:], self.wall_wsum)
+            fk.tait_density(self.p[nf:], s.rho0, s.b, self.rho[nf:])
+        self._fluid_rates(nf, self.x, self.v, self.rho, self.p, self.m, s.h, self.alpha, s.c0,
+                          *self.gravity, *self.grid.args, self.acc, self.drho)
+        for comp in self.components:
+            comp.after_fluid(t, self)
+        self.fresh = True
+        self.n_evaluations += 1
+
+    def ensure_fresh(self, t: float) -> None:
+        if not self.fresh:
+            self.evaluate(t)
+
+    def interpolate_pressure(self, points: np.ndarray, accelerations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pressure at arbitrary points from the fluid (same formula as the walls)."""
+        out = np.zeros(len(points))
+        wsum = np.zeros(len(points))
+        fk.extrapolate_pressure(np.ascontiguousarray(points), np.ascontiguousarray(accelerations), self.x, self.rho,
+                                self.p, self.nf, self.scene.h, *self.gravity, *self.grid.args, out, wsum)
+        return out, wsum
+
+    # --- diagnostics -------------------------------------------------------------------------
+    def max_speed(self) -> float:
+        return fk.max_norm(self.v)
+
+    def max_fluid_acceleration(self) -> float:
+        return fk.max_norm(self.acc)
+
+    def kinetic_energy(self) -> float:
+        return fk.kinetic_energy(self.v[: self.nf], self.m[: self.nf])
+
+    def max_density_deviation(self) -> float:
+        return fk.max_abs_deviation(self.rho[: self.nf], self.scene.rho0)

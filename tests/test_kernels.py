@@ -1,0 +1,84 @@
+"""Unit tests of the smoothing kernel, the neighbour search and the equation of state."""
+
+import numpy as np
+import pytest
+from numba import njit
+
+from sph_floating.kernels import fluid as fk
+from sph_floating.kernels.neighbours import CellGrid, neighbour_pairs_count
+from sph_floating.kernels.smoothing import kernel_dwdr, kernel_w
+
+
+@njit
+def _w_grid(xs, h):
+    out = np.empty((xs.shape[0], xs.shape[0]))
+    for a in range(xs.shape[0]):
+        for b in range(xs.shape[0]):
+            out[a, b] = kernel_w(np.sqrt(xs[a] ** 2 + xs[b] ** 2), h)
+    return out
+
+
+@njit
+def _dw(r, h):
+    return kernel_dwdr(r, h)
+
+
+def test_kernel_normalised_and_compact():
+    h = 0.37
+    n = 801
+    xs = np.linspace(-2.2 * h, 2.2 * h, n)
+    d = xs[1] - xs[0]
+    w = _w_grid(xs, h)
+    assert w.sum() * d * d == pytest.approx(1.0, abs=1e-4)
+    r = np.hypot(*np.meshgrid(xs, xs))
+    assert np.all(w[r >= 2 * h] == 0.0)
+    assert np.all(w[r < 2 * h] > 0.0)
+
+
+def test_kernel_derivative_matches_finite_difference_and_gradient_is_odd():
+    h = 0.5
+    for r in (0.1, 0.4, 0.5, 0.77, 1.3, 1.99):
+        eps = 1e-6
+        fd = (_scalar_w(r + eps, h) - _scalar_w(r - eps, h)) / (2 * eps)
+        assert _dw(r, h) == pytest.approx(fd, rel=1e-5)
+    # grad_i W_ij = dW/dr r_ij / r is odd under i <-> j
+    rij = np.array([0.3, -0.2])
+    r = np.hypot(*rij)
+    gi = _dw(r, h) * rij / r
+    gj = _dw(r, h) * (-rij) / r
+    assert np.allclose(gi, -gj)
+    assert _dw(2.0 * h, h) == 0.0
+
+
+@njit
+def _scalar_w(r, h):
+    return kernel_w(r, h)
+
+
+def test_neighbour_search_equals_brute_force():
+    rng = np.random.default_rng(1)
+    x = rng.uniform([-0.1, -0.1], [1.0, 0.6], size=(1500, 2))
+    h = 0.02
+    grid = CellGrid((-0.2, -0.2), (1.1, 0.7), 2 * h, len(x))
+    grid.update(x)
+    # every particle appears exactly once in the sorted index
+    assert np.array_equal(np.sort(grid.sorted_index), np.arange(len(x)))
+    count = neighbour_pairs_count(x, h, *grid.args)
+    d2 = ((x[:, None, :] - x[None, :, :]) ** 2).sum(-1)
+    brute = int(((d2 < 4 * h * h).sum()) - len(x))
+    assert count == brute
+
+
+def test_tait_equation_of_state_round_trip():
+    rho0, c0 = 1000.0, 30.0
+    b = rho0 * c0**2 / 7
+    rho = np.array([1000.0, 1010.0, 990.0])
+    p = np.empty(3)
+    fk.tait_pressure(rho, rho0, b, p)
+    assert p[0] == 0.0
+    assert p[1] == pytest.approx(b * ((1.01) ** 7 - 1))
+    # small compressions: dp/drho = c0^2
+    assert p[1] / 10.0 == pytest.approx(c0**2, rel=0.05)
+    back = np.empty(3)
+    fk.tait_density(p, rho0, b, back)
+    assert np.allclose(back, rho, rtol=1e-12)

@@ -1,0 +1,34 @@
+"""Hydrostatic tank: pressure rho0 g (H - z), water at rest, mass conserved, density within 1 %.
+
+At dx = H / 30 the particle pressure carries acoustic noise of a few percent of rho0 g H
+(the known weakness of the scheme); the bottom pressure averaged over the bottom rows and
+the depth profile averaged per row must match hydrostatics to within 3 %.
+"""
+
+import h5py
+import numpy as np
+
+from .conftest import CASES, run_case
+
+
+def test_hydrostatic_tank(tmp_path):
+    summary, run_dir = run_case(CASES / "still_water.yaml", tmp_path,
+                                ["time.t_end=0.6", "time.output_every=0.3", "output.vtu=false"])
+    assert summary["status"] == "completed"
+    g, H, rho0, dx = 9.81, 0.3, 1000.0, 0.01
+    with h5py.File(run_dir / "run.h5") as f:
+        x = f["particles/fluid/x"][-1]
+        p = f["particles/fluid/p"][-1]
+        v = f["particles/fluid/v"][-1]
+        rho = f["particles/fluid/rho"][-1]
+        masses_ok = f["particles/fluid/x"].shape[1] == summary["fluid_particles"]
+    p_ref = rho0 * g * (H - x[:, 1])
+    bottom = x[:, 1] < 2 * dx
+    assert abs(p[bottom].mean() / p_ref[bottom].mean() - 1) < 0.03
+    rows = np.round(x[:, 1] / dx).astype(int)
+    prof = np.array([p[rows == k].mean() for k in np.unique(rows)])
+    prof_ref = np.array([p_ref[rows == k].mean() for k in np.unique(rows)])
+    assert np.sqrt(np.mean((prof - prof_ref) ** 2)) / (rho0 * g * H) < 0.03
+    assert np.hypot(*v.T).max() < 0.05 * np.sqrt(g * H)
+    assert np.abs(rho / rho0 - 1).max() < 0.01
+    assert masses_ok and np.all(x[:, 1] > 0) and np.all((x[:, 0] > 0) & (x[:, 0] < 0.5))
