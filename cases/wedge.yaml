@@ -1,0 +1,28 @@
+# yaml-language-server: $schema=../schema/case.schema.json
+name: wedge
+description: >
+  Free-fall water entry of a wedge, after the drop test of Xu, Troesch & Peterson (1998) used by
+  Doring et al.: released 0.61 m above calm water with a 5 deg clockwise heel. The experiment's
+  wedge geometry is not given in the seed; this wedge is a documented, plausible stand-in:
+  deadrise 30 deg, breadth 0.6 m, 100 kg per metre of span (a free-fall Wagner model of it peaks
+  about 14 ms after entry, close to the seed's 0.365 s peak). The fall through air is ballistic,
+  so the run starts with the keel 0.02 m above the water, at the speed and time of the free fall
+  from 0.61 m: V = sqrt(2 g 0.59) = 3.402 m/s at t = sqrt(2 0.59 / g) = 0.3468 s; entry is at
+  t = 0.3527 s on the experiment's clock. The centre of gravity lies 2/3 of the wedge height
+  above the keel; with the heel it sits at (keel_x + 0.01006, keel_z + 0.11503).
+tank: {length: 2.0, height: 1.0}
+fluid:
+  density: 1000.0
+  sound_speed: auto
+  blocks:
+    - {x: [0.0, 2.0], z: [0.0, 0.6]}
+bodies:
+  wedge:
+    shape: {kind: wedge, deadrise_deg: 30.0, breadth: 0.6}
+    mass: 100.0
+    position: [1.01006, 0.73503]
+    angle_deg: -5.0
+    velocity: [0.0, -3.402]
+numerics: {dx: 0.005, h_over_dx: 1.3, viscosity_alpha: 0.02}
+time: {start: 0.3468, t_end: 0.42, output_every: 0.005}
+output: {vtu: true}
