@@ -56,6 +56,9 @@ class FluidSystem:
         if s.n_particles > nf:
             fk.extrapolate_pressure(self.x[nf:], self.wall_acc[nf:], self.x, self.rho, self.p, nf, s.h,
                                     *self.gravity, *self.grid.args, self.p[nf:], self.wall_wsum)
+            # a wall does not hold the water in tension (the fluid separates instead). Body loads
+            # use the unclipped surface pressure: clipping would rectify the acoustic noise.
+            np.maximum(self.p[nf:], 0.0, out=self.p[nf:])
             fk.tait_density(self.p[nf:], s.rho0, s.b, self.rho[nf:])
         self._fluid_rates(nf, self.x, self.v, self.rho, self.p, self.m, s.h, self.alpha, s.c0,
                           *self.gravity, *self.grid.args, self.acc, self.drho)

@@ -40,8 +40,7 @@ def extrapolate_pressure(tx, ta, x, rho, p, nf, h, gx, gz,
     """Pressure at target points (boundary particles, body surface points) from the fluid
     (Adami, Hu & Adams 2012):
         p_t = [sum_f p_f W_tf + (g - a_t) . sum_f rho_f (x_t - x_f) W_tf] / sum_f W_tf
-    The (g - a_t) term carries hydrostatics and the wall's acceleration. No fluid neighbour: 0.
-    Negative values are clipped to 0: walls never pull on the fluid."""
+    The (g - a_t) term carries hydrostatics and the wall's acceleration. No fluid neighbour: 0."""
     r2max = 4.0 * h * h
     for t in prange(tx.shape[0]):
         px = tx[t, 0]
@@ -70,8 +69,7 @@ def extrapolate_pressure(tx, ta, x, rho, p, nf, h, gx, gz,
                     rwz += rho[j] * dz * w
         out_wsum[t] = wsum
         if wsum > 0.0:
-            # a wall does not hold the water in tension: the fluid separates instead
-            out_p[t] = max((pw + (gx - ta[t, 0]) * rwx + (gz - ta[t, 1]) * rwz) / wsum, 0.0)
+            out_p[t] = (pw + (gx - ta[t, 0]) * rwx + (gz - ta[t, 1]) * rwz) / wsum
         else:
             out_p[t] = 0.0
 

@@ -71,3 +71,14 @@ def wagner_force_coefficient(deadrise_deg: float) -> float:
 def von_karman_force_coefficient(deadrise_deg: float) -> float:
     """F / (rho V^3 t) = pi / tan^2 beta (von Karman)."""
     return np.pi / np.tan(np.radians(deadrise_deg)) ** 2
+
+
+def moving_average(t: np.ndarray, y: np.ndarray, window: float) -> tuple[np.ndarray, np.ndarray]:
+    """Centred moving average over `window` seconds, on a uniform resampling of (t, y).
+    A low-pass filter for noisy SPH loads (cut-off about 0.44 / window)."""
+    dt = np.median(np.diff(t))
+    tu = np.arange(t[0], t[-1], dt)
+    yu = np.interp(tu, t, y)
+    n = max(1, int(round(window / dt)))
+    kernel = np.ones(n) / n
+    return tu, np.convolve(yu, kernel, mode="same")

@@ -1,0 +1,198 @@
+"""Floating rigid bodies: mass properties, free flight, buoyancy, wedge entry (prescribed and free fall).
+
+Tolerances: draft within one particle spacing and the settled angle within 3 deg (issue 3);
+the constant-speed wedge force within 15 % of Zhao & Faltinsen once the wetted half-width spans
+ten particles; the free-fall peak between 0.7 and 1.0 of the Wagner model, which over-predicts
+for a deadrise of 30 deg.
+"""
+
+import math
+
+import h5py
+import numba
+import numpy as np
+import pytest
+
+from sph_floating.build import build_scene
+from sph_floating.case.loading import validate_case
+from sph_floating.components.body import mass_properties
+from sph_floating.run import execute
+from sph_floating.simulation import Simulation
+from sph_floating.validation.references import (
+    ZHAO_FALTINSEN_30DEG, moving_average, von_karman_force_coefficient, wagner_force_coefficient,
+    wagner_free_fall,
+)
+
+from .conftest import ROOT
+
+
+def case(**kw):
+    base = {
+        "name": "t",
+        "tank": {"length": 2.0, "height": 0.6},
+        "fluid": {"sound_speed": 15.0, "blocks": [{"x": [0.0, 2.0], "z": [0.0, 0.3]}]},
+        "numerics": {"dx": 0.02},
+        "time": {"t_end": 1.0, "output_every": 0.5},
+        "output": {"vtu": False},
+    }
+    for key, value in kw.items():
+        base[key] = value
+    return validate_case(base)
+
+
+def body_series(run_dir, name):
+    with h5py.File(run_dir / "run.h5") as f:
+        return {k: f[f"bodies/{name}/{k}"][:] for k in f[f"bodies/{name}"]}
+
+
+def test_mass_properties_are_exact():
+    c = case(bodies={"w": {"shape": {"kind": "wedge", "deadrise_deg": 30.0, "breadth": 0.6}, "mass": 100.0,
+                           "position": [1.0, 0.5]}})
+    p = mass_properties(c.bodies["w"])
+    height = 0.3 * math.tan(math.radians(30))
+    # isosceles triangle about its centroid: M (b^2 / 24 + H^2 / 18)
+    assert p.inertia == pytest.approx(100.0 * (0.6**2 / 24 + height**2 / 18), rel=1e-12)
+    assert p.cog_shape == pytest.approx([0.0, 2 * height / 3], abs=1e-12)
+    pierced = {"kind": "pierced_box", "outer_width": 1.5, "outer_height": 1.5, "inner_width": 1.0,
+               "inner_height": 1.0, "openings": [{"wall": "left", "width": 0.375}]}
+    c = case(bodies={"p": {"shape": pierced, "density": 100.0, "position": [1.0, 0.5],
+                           "point_masses": [{"mass": 1050.0, "position": [0.0, -0.7]}]}})
+    p = mass_properties(c.bodies["p"])
+    area = 1.5**2 - 1.0**2 - 0.375 * 0.25
+    assert p.area == pytest.approx(area, rel=1e-12)
+    assert p.mass == pytest.approx(100.0 * area + 1050.0, rel=1e-12)
+    # the opening on the left and the point mass at the bottom move the centre of gravity
+    m_s = 100.0 * area
+    x_s = (0.375 * 0.25 * 0.625) / area  # centroid of the solid: the missing piece was at x = -0.625
+    assert p.cog_shape == pytest.approx([m_s * x_s / p.mass, -0.7 * 1050.0 / p.mass], abs=1e-12)
+
+
+def test_free_flight_is_ballistic_to_round_off(tmp_path):
+    """A body in air (no fluid within reach) follows x0 + u t, z0 + w t - g t^2 / 2, theta0 + omega t.
+    SSP-RK3 integrates polynomials of degree <= 3 exactly, so only round-off remains."""
+    c = case(tank={"length": 4.0, "height": 3.0},
+             fluid={"blocks": [{"x": [0.0, 0.5], "z": [0.0, 0.3]}]},
+             bodies={"b": {"shape": {"kind": "box", "width": 0.2, "height": 0.1}, "density": 700.0,
+                           "position": [2.5, 2.0], "velocity": [0.7, 1.5], "omega": 3.0, "angle_deg": 10.0}},
+             time={"t_end": 0.4, "output_every": 0.2})
+    summary = execute(c, tmp_path / "run", quiet=True, progress=False)
+    assert summary["status"] == "completed"
+    s = body_series(tmp_path / "run", "b")
+    t = s["time"]
+    g = 9.81
+    assert np.allclose(s["position"][:, 0], 2.5 + 0.7 * t, rtol=0, atol=1e-12)
+    assert np.allclose(s["position"][:, 1], 2.0 + 1.5 * t - 0.5 * g * t**2, rtol=0, atol=1e-12)
+    assert np.allclose(s["angle"], math.radians(10.0) + 3.0 * t, rtol=0, atol=1e-12)
+    assert np.allclose(s["acceleration"][:, 1], -g, atol=1e-12) and np.all(s["force"] == 0.0)
+
+
+def test_flat_box_settles_to_archimedes_draft(tmp_path):
+    """Box 0.4 x 0.2 m, density 500, released with its bottom on the surface; in a closed tank the
+    level rises by the displaced area over the tank length: z_cg = h0 + A_sub / L - d + H / 2."""
+    dx = 0.02
+    c = case(bodies={"box": {"shape": {"kind": "box", "width": 0.4, "height": 0.2}, "density": 500.0,
+                             "position": [1.0, 0.4]}},
+             time={"t_end": 5.0, "output_every": 1.0})
+    execute(c, tmp_path / "run", quiet=True, progress=False)
+    s = body_series(tmp_path / "run", "box")
+    draft = 500.0 * 0.4 * 0.2 / (1000.0 * 0.4)
+    expected = 0.3 + 0.4 * draft / 2.0 - draft + 0.1
+    late = s["time"] > 3.0
+    assert abs(s["position"][late, 1].mean() - expected) < dx
+    assert np.abs(s["angle"]).max() < math.radians(3.0)
+
+
+def test_square_box_turns_to_45_degrees(tmp_path):
+    """The seed's box: a square of density ratio 0.5 is stable with a diagonal vertical (45 deg)."""
+    c = case(tank={"length": 2.0, "height": 0.8},
+             fluid={"sound_speed": 15.0, "blocks": [{"x": [0.0, 2.0], "z": [0.0, 0.4]}]},
+             bodies={"box": {"shape": {"kind": "box", "width": 0.3, "height": 0.3}, "density": 500.0,
+                             "position": [1.0, 0.4], "angle_deg": 30.0}},
+             time={"t_end": 10.0, "output_every": 2.0})
+    execute(c, tmp_path / "run", quiet=True, progress=False)
+    s = body_series(tmp_path / "run", "box")
+    late = s["time"] > 6.0
+    assert abs(math.degrees(s["angle"][late].mean()) - 45.0) < 3.0
+
+
+def test_constant_speed_wedge_force_against_zhao_faltinsen(tmp_path):
+    """Deadrise 30 deg, V = 1 m/s, no gravity (the similarity regime). Least-squares fit of
+    F = C rho V^3 t over the window where the Wagner half-width c = (pi / 2) V t / tan(beta)
+    spans 10 to 23 particles (after the acoustic start-up, before the wetted width nears the chine)."""
+    dx, V, gap = 0.005, 1.0, 0.0025
+    height = 0.2 * math.tan(math.radians(30))
+    c = case(tank={"length": 1.0, "height": 0.8},
+             fluid={"gravity": 0.0, "sound_speed": 30.0, "blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.6]}]},
+             bodies={"wedge": {"shape": {"kind": "wedge", "deadrise_deg": 30.0, "breadth": 0.4}, "mass": 10.0,
+                               "position": [0.5, 0.6 + gap + 2 * height / 3], "motion": "prescribed",
+                               "prescribed": {"velocity": [0.0, -V]}}},
+             numerics={"dx": dx}, time={"t_end": 0.045, "output_every": 0.015})
+    execute(c, tmp_path / "run", quiet=True, progress=False)
+    s = body_series(tmp_path / "run", "wedge")
+    t = s["time"] - gap / V
+    half_width = 0.5 * math.pi * V * t / math.tan(math.radians(30))
+    window = half_width >= 10 * dx
+    coef = np.sum(s["force"][window, 1] * t[window]) / np.sum(t[window] ** 2) / (1000.0 * V**3)
+    assert von_karman_force_coefficient(30) < coef < wagner_force_coefficient(30)
+    assert abs(coef / ZHAO_FALTINSEN_30DEG - 1) < 0.15, coef
+    assert np.allclose(s["velocity"], [0.0, -V]) and np.all(s["acceleration"] == 0.0)
+
+
+def test_body_free_run_is_unchanged_bit_for_bit():
+    """A case without bodies gives the stored reference exactly (scripts/make_reference.py)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("make_reference", ROOT / "scripts" / "make_reference.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    threads = numba.get_num_threads()
+    try:
+        got = mod.run_reference()
+    finally:
+        numba.set_num_threads(threads)
+    ref = np.load(ROOT / "tests" / "data" / "dam_break_reference.npz")
+    assert int(ref["steps"]) == int(got["steps"])
+    for key in ("x", "v", "rho"):
+        assert np.array_equal(ref[key], got[key]), key
+
+
+def test_body_free_scene_imports_no_body_code():
+    """Absent bodies cost nothing: a body-free run never imports the body modules."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; from sph_floating.case.loading import load_case; from sph_floating.build import build_scene;"
+        "from sph_floating.simulation import Simulation;"
+        f"sim = Simulation(build_scene(load_case(r'{ROOT / 'cases' / 'dam_break.yaml'}', ['numerics.dx=0.01'])));"
+        "sim.system.evaluate(0.0);"
+        "assert sim.bodies is None and sim.system.components == [];"
+        "assert not any(m.startswith('sph_floating.components') for m in sys.modules), sorted(sys.modules)"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+
+
+def test_free_fall_wedge_against_wagner(tmp_path):
+    """cases/wedge.yaml without its heel (the Wagner model is symmetric), dx = 5 mm (the wetted
+    half-width at the Wagner peak spans 24 particles). Wagner over-predicts at 30 deg deadrise:
+    the peak of the 3 ms moving average and the speed lost in the first 20 ms after entry must
+    be 0.7 to 1.0 of the model's."""
+    from sph_floating.case.loading import load_case
+
+    height = 0.3 * math.tan(math.radians(30))
+    c = load_case(ROOT / "cases" / "wedge.yaml", [
+        "bodies.wedge.angle_deg=0", f"bodies.wedge.position=[1.0,{0.62 + 2 * height / 3}]",
+        "time.t_end=0.392", "time.output_every=0.0226", "output.vtu=false"])
+    execute(c, tmp_path / "run", quiet=True, progress=False)
+    s = body_series(tmp_path / "run", "wedge")
+    g, v_release, gap = 9.81, 3.402, 0.02
+    v_entry = math.sqrt(v_release**2 + 2 * g * gap)
+    t_entry = c.time.start + (v_entry - v_release) / g
+    model = wagner_free_fall(100.0, 30.0, v_entry, t_end=0.05)
+    tu, smooth = moving_average(s["time"], s["acceleration"][:, 1], 0.003)
+    ratio = smooth.max() / model["deceleration"].max()
+    assert 0.7 <= ratio <= 1.0, ratio
+    lost_sph = v_entry + np.interp(t_entry + 0.02, s["time"], s["velocity"][:, 1])
+    lost_model = v_entry - np.interp(0.02, model["t"], model["V"])
+    assert 0.7 <= lost_sph / lost_model <= 1.0, lost_sph / lost_model
