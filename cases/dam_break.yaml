@@ -14,3 +14,4 @@ fluid:
 numerics: {dx: 0.004, h_over_dx: 1.3, viscosity_alpha: 0.02}
 time: {t_end: 0.3, output_every: 0.01}
 output: {vtu: true}
+reference: {metric: martin_moyce_front, params: {column_width: 0.1}}

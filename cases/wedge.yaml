@@ -26,3 +26,4 @@ bodies:
 numerics: {dx: 0.005, h_over_dx: 1.3, viscosity_alpha: 0.02}
 time: {start: 0.3468, t_end: 0.42, output_every: 0.005}
 output: {vtu: true}
+reference: {metric: richardson, quantity: bodies.wedge.max_acceleration_z}

@@ -185,6 +185,19 @@ class Body(Model):
         return self
 
 
+class Reference(Model):
+    """The error metric a validation case is measured by (used by `sphfloat convergence`)."""
+
+    metric: Literal["hydrostatic_pressure", "martin_moyce_front", "wedge_force_zhao_faltinsen",
+                    "archimedes_draft", "biesel_wave_height", "richardson"] = Field(
+        description="hydrostatic_pressure: L2 error of p against rho0 g (H - z) at t_end; martin_moyce_front: "
+        "RMS relative error of the surge front; wedge_force_zhao_faltinsen: relative error of F/(rho V^3 t); "
+        "archimedes_draft: error of the settled centre of gravity in dx; biesel_wave_height: relative error of H "
+        "at the gauges; richardson: against the finest run, Richardson-extrapolated.")
+    params: dict[str, float] = Field(default_factory=dict, description="Metric parameters, e.g. {column_width: 0.1}.")
+    quantity: str | None = Field(None, max_length=200, description="For richardson: the scalar compared, e.g. 'bodies.wedge.max_acceleration_z'.")
+
+
 class Case(Model):
     name: str = Field(min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$", description="Case name, used for the run directory.")
     description: str = Field("", max_length=10_000, description="Free text: what the case is and where its numbers come from.")
@@ -193,6 +206,7 @@ class Case(Model):
     numerics: Numerics
     time: Time
     output: Output = Field(default_factory=Output)
+    reference: Reference | None = Field(None, description="Error metric of a validation case; absent for plain cases.")
     bodies: dict[Annotated[str, Field(pattern=r"^[A-Za-z][A-Za-z0-9_]*$", max_length=40)], Body] | None = Field(
         None, description="Rigid bodies by name; absent means no body code is built or run."
     )
