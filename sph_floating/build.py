@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .case.models import Case
-from .geometry import Solid, distance_to_solid_surface, lattice
+from .geometry import Solid, boundary_layers, distance_to_solid_surface, lattice
 
 FLUID, BOUNDARY = 0, 1
 
@@ -48,6 +48,7 @@ class Scene:
     grid_upper: tuple[float, float]
     bodies: list = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    wavemaker: object | None = None  # components.waves.Piston when the case names one
 
     @property
     def n_particles(self) -> int:
@@ -58,6 +59,12 @@ class Scene:
         parts = ["fluid", "tank walls"]
         if self.case.numerics.density_diffusion:
             parts.append(f"delta-SPH (delta = {self.case.numerics.density_diffusion})")
+        if self.wavemaker is not None:
+            parts.append("piston wavemaker")
+        if self.case.beach is not None:
+            parts.append("beach")
+        if self.case.gauges is not None:
+            parts.append(f"{len(self.case.gauges.probes)} gauges")
         parts += [f"body '{b.name}' ({b.spec.shape.kind}, {b.spec.motion})" for b in self.bodies]
         return parts
 
@@ -70,13 +77,28 @@ def wall_layer_count(case: Case) -> int:
     return n if n is not None else int(math.ceil(2.0 * case.numerics.h_over_dx - 1e-9))
 
 
+def has_free_column(case: Case) -> bool:
+    """True if some block has a vertical free face (it will collapse), not only a top surface."""
+    left = case.wavemaker.x if case.wavemaker is not None else 0.0
+    tol = 1e-9 * case.tank.length
+    return any(b.x[0] > left + tol or b.x[1] < case.tank.length - tol for b in case.fluid.blocks)
+
+
 def estimate_speed(case: Case) -> float:
-    """Largest expected flow speed: the Ritter front of a collapsing column, 2 sqrt(g H), and
-    each body's initial speed plus its free-fall speed down to the water."""
+    """Largest expected flow speed: the Ritter front of a collapsing column, 2 sqrt(g H), where a
+    block has a free vertical face; else the free-fall speed over the depth, sqrt(2 g h), above
+    the orbital speed of waves that do not break (and 10 x it keeps the hydrostatic density within
+    0.5 % of rho0); the paddle's peak speed; each body's initial speed plus its free-fall speed
+    down to the water."""
     g = case.fluid.gravity
     depth = max(b.z[1] - b.z[0] for b in case.fluid.blocks)
     water_top = max(b.z[1] for b in case.fluid.blocks)
-    speed = 2.0 * math.sqrt(g * depth)
+    speed = (2.0 if has_free_column(case) else math.sqrt(2.0)) * math.sqrt(g * depth)
+    if case.wavemaker is not None:
+        from .components.waves import wave_target
+
+        target = wave_target(case.wavemaker, depth, max(g, 1e-9))
+        speed = max(speed, target.amplitude * target.omega)
     for body in (case.bodies or {}).values():
         if body.motion == "prescribed":
             u = math.hypot(*body.prescribed.velocity)
@@ -126,6 +148,9 @@ def build_scene(case: Case) -> Scene:
     xf = np.concatenate(fluid_parts)
     surface_z = np.concatenate(top_of)
     solids = [_world_solid(body, body.initial_state()[0]) for body in bodies]
+    beach_solid = beach_polygon(case) if case.beach is not None else None
+    if beach_solid is not None:
+        solids.append(beach_solid)
     if solids:
         keep = np.ones(len(xf), bool)
         for solid in solids:
@@ -144,7 +169,29 @@ def build_scene(case: Case) -> Scene:
     groups = [Group("fluid", 0, n_fluid, FLUID), Group("walls", n_fluid, n_fluid + len(walls), BOUNDARY)]
     x_parts = [xf, walls]
     cursor = n_fluid + len(walls)
-    v_parts = [np.zeros_like(xf), np.zeros_like(walls)]
+    static = []
+    if beach_solid is not None:
+        L = case.tank.length
+        static.append(("beach", boundary_layers(beach_solid, dx, n_layers,
+                                                lambda p: (p[:, 1] > 0.0) & (p[:, 0] < L))))
+    wavemaker = None
+    if case.wavemaker is not None:
+        from .components.waves import Piston, wave_target
+
+        wm = case.wavemaker
+        target = wave_target(wm, max(b.z[1] for b in case.fluid.blocks), max(g, 1e-9))
+        if wm.x - target.amplitude - n_layers * dx < 0.0:
+            raise ValueError(f"wavemaker.x: {wm.x} leaves no room behind the paddle for a stroke of "
+                             f"{target.amplitude:.4g} m and {n_layers} layers of {dx} m; move it right")
+        paddle = lattice(wm.x - n_layers * dx, wm.x, 0.0, case.tank.height, dx)
+        wavemaker = Piston(wm, target, cursor + sum(len(p) for _, p in static),
+                           cursor + sum(len(p) for _, p in static) + len(paddle), paddle)
+        static.append(("piston", paddle))
+    for name, pts in static:
+        groups.append(Group(name, cursor, cursor + len(pts), BOUNDARY))
+        x_parts.append(pts)
+        cursor += len(pts)
+    v_parts = [np.zeros_like(p) for p in x_parts]
     for body in bodies:
         q, qdot = body.initial_state()
         pos, vel, _ = body.kinematics(body.local_particles, q, qdot, np.zeros(3))
@@ -173,7 +220,16 @@ def build_scene(case: Case) -> Scene:
     lower = (-margin, -margin)
     upper = (case.tank.length + margin, top)
     return Scene(case, dx, h, rho0, c0, b, g, speed, x, v, rho, m, wall_acc, n_fluid, groups,
-                 lower, upper, bodies, warnings)
+                 lower, upper, bodies, warnings, wavemaker)
+
+
+def beach_polygon(case: Case) -> Solid:
+    """The beach as a solid: (x_start, 0) up the slope to the right wall, down to the bottom."""
+    L, x0 = case.tank.length, case.beach.x_start
+    top = min((L - x0) * case.beach.slope, case.tank.height)
+    x_top = x0 + top / case.beach.slope
+    pts = [[x0, 0.0], [L, 0.0], [L, top]] + ([[x_top, top]] if x_top < L - 1e-12 else [])
+    return Solid((np.array(pts, float),))
 
 
 def _world_solid(body, q) -> Solid:

@@ -52,6 +52,7 @@ class TimeStepControl:
         self.dt_viscous = self.h / (alpha * self.c0) if alpha > 0 else math.inf
         self.dt_max = dt_max or math.inf
         self.limiter = "cfl"
+        self.last = math.nan
 
     def limits(self) -> dict[str, float]:
         vmax = self.system.max_speed()
@@ -66,4 +67,5 @@ class TimeStepControl:
     def __call__(self) -> float:
         lim = self.limits()
         self.limiter = min(lim, key=lim.get)
-        return lim[self.limiter]
+        self.last = lim[self.limiter]
+        return self.last

@@ -41,6 +41,14 @@ def validate_report(case: Case) -> str:
         f"memory estimate: {scene.n_particles * BYTES_PER_PARTICLE / 2**20:.1f} MiB for particle data",
         "active components: " + ", ".join(scene.components),
     ]
+    if scene.wavemaker is not None:
+        w = scene.wavemaker.target
+        lines.append(f"wavemaker: stroke amplitude A = {w.amplitude:.4g} m, omega = {w.omega:.4g} rad/s "
+                     f"(T = {w.period:.4g} s); linear (Biesel) wave: H = {w.height:.4g} m, wavelength "
+                     f"{w.wavelength:.4g} m, kh = {w.k * w.depth:.3g}, steepness H/L = {w.steepness:.3g} "
+                     f"({w.steepness / w.breaking_steepness:.0%} of the breaking limit {w.breaking_steepness:.3g})")
+        if w.steepness > w.breaking_steepness:
+            lines.append("warning: the target wave is steeper than Miche's breaking limit")
     for body in scene.bodies:
         pr = body.props
         q, _ = body.initial_state()

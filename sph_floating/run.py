@@ -21,9 +21,11 @@ import numpy as np
 from .build import Scene, build_scene
 from .case.loading import case_to_yaml
 from .case.models import Case
+from .io.checkpoint import read_checkpoint, write_checkpoint
 from .io.record import RunRecord
 from .io.vtu import VTUSeries
 from .schedules import IterationInterval, TimeInterval, WallTimeInterval
+from .diagnostics import Diagnostics
 from .simulation import InstabilityError, Simulation
 
 MACH_LIMIT = 0.1
@@ -71,6 +73,14 @@ class SeriesRecorder:
                              f"raise fluid.sound_speed (now {sim.scene.c0:.3g} m/s) for a weakly-compressible flow")
         self.rows.append((sim.t, sim.step, sim.dt, sys.kinetic_energy(), vmax, mach, dev))
 
+    def state(self) -> dict:
+        return {"max_mach": self.max_mach, "max_density_deviation": self.max_density_deviation,
+                "mach_warned": self.mach_warned}
+
+    def restore(self, state: dict) -> None:
+        self.max_mach, self.max_density_deviation = state["max_mach"], state["max_density_deviation"]
+        self.mach_warned = state["mach_warned"]
+
     def flush(self, record: RunRecord) -> None:
         if self.rows:
             cols = np.array(self.rows, float)
@@ -84,7 +94,6 @@ class BodyRecorder:
     def __init__(self, sim: Simulation):
         self.bodies = sim.bodies
         self.rows = [[] for _ in sim.bodies.bodies]
-        self.all_rows = [[] for _ in sim.bodies.bodies]
 
     def __call__(self, sim: Simulation) -> None:
         sim.system.ensure_fresh(sim.t)  # the next step's first stage reuses this evaluation
@@ -92,7 +101,6 @@ class BodyRecorder:
         for k in range(len(bc.bodies)):
             row = (sim.t, *bc.q[k], *bc.qdot[k], *bc.qddot[k], *bc.force[k], bc.moment[k])
             self.rows[k].append(row)
-            self.all_rows[k].append(row)
 
     def flush(self, record: RunRecord) -> None:
         for k, body in enumerate(self.bodies.bodies):
@@ -105,38 +113,17 @@ class BodyRecorder:
                 "force": a[:, 10:12], "moment": a[:, 12]})
             self.rows[k] = []
 
-    def write_csv(self, run_dir: Path) -> None:
+    def write_csv(self, run_dir: Path, record: RunRecord) -> None:
+        """bodies/<name>.csv from run.h5 (the whole history, also across a resume)."""
         (run_dir / "bodies").mkdir(exist_ok=True)
-        for k, body in enumerate(self.bodies.bodies):
+        for body in self.bodies.bodies:
+            g = record.f[f"bodies/{body.name}"]
+            cols = np.column_stack([g["time"][:], g["position"][:], g["angle"][:], g["velocity"][:], g["omega"][:],
+                                    g["acceleration"][:], g["angular_acceleration"][:], g["force"][:], g["moment"][:]])
             with open(run_dir / "bodies" / f"{body.name}.csv", "w", newline="") as fh:
                 w = csv.writer(fh)
                 w.writerow([f"{n} [{u}]" for n, u in zip(BODY_FIELDS, BODY_UNITS)])
-                w.writerows(("%.9g" % v for v in row) for row in self.all_rows[k])
-
-
-class StabilityCheck:
-    """Fatal conditions, checked every few steps: non-finite fields, fluid leaving the domain."""
-
-    def __init__(self, scene: Scene):
-        self.lower = np.array(scene.grid_lower)
-        self.upper = np.array(scene.grid_upper)
-
-    def __call__(self, sim: Simulation) -> None:
-        from .kernels.fluid import count_nonfinite
-
-        sys = sim.system
-        nf = sys.nf
-        bad = count_nonfinite(sys.rho[:nf]) + count_nonfinite(sys.v[:nf].reshape(-1))
-        if bad:
-            raise InstabilityError(
-                f"non-finite density or velocity in {bad} values at t = {sim.t:.6g} s (step {sim.step}). "
-                "Likely cause: time step too large or sound speed too low; lower numerics.cfl or raise fluid.sound_speed")
-        x = sys.x[:nf]
-        out = np.count_nonzero((x < self.lower).any(1) | (x > self.upper).any(1))
-        if out:
-            raise InstabilityError(
-                f"{out} fluid particles left the domain at t = {sim.t:.6g} s. Likely cause: particles "
-                "crossed a wall (refine numerics.dx, lower numerics.cfl) or the tank is too low for the splash")
+                w.writerows(("%.9g" % v for v in row) for row in cols)
 
 
 class Progress:
@@ -165,6 +152,25 @@ class Progress:
             self.bar.stop()
 
 
+def write_diagnostic(run_dir: Path, record: RunRecord, sim: Simulation, flagged: np.ndarray) -> None:
+    """The state at failure, with the offending fluid particles marked: /diagnostic in run.h5 and
+    diagnostic_fluid.vtu (point data `flagged`) for ParaView."""
+    from .io.vtu import write_vtu
+
+    sys = sim.system
+    nf = sys.nf
+    g = record.f.require_group("diagnostic")
+    g.attrs["time"] = sim.t
+    g.attrs["step"] = sim.step
+    for key, arr in (("x", sys.x[:nf]), ("v", sys.v[:nf]), ("rho", sys.rho[:nf]), ("p", sys.p[:nf]),
+                     ("flagged", flagged.astype(np.int8))):
+        g.create_dataset(key, data=arr)
+    record.flush()
+    write_vtu(run_dir / "diagnostic_fluid.vtu", np.nan_to_num(sys.x[:nf]),
+              {"pressure": np.nan_to_num(sys.p[:nf]), "density": np.nan_to_num(sys.rho[:nf]),
+               "velocity": np.nan_to_num(sys.v[:nf]), "flagged": flagged.astype(np.int8)})
+
+
 def _logger(run_dir: Path, console: bool) -> logging.Logger:
     log = logging.getLogger(f"sphfloat.{run_dir}")
     log.setLevel(logging.INFO)
@@ -181,8 +187,9 @@ def _logger(run_dir: Path, console: bool) -> logging.Logger:
 
 
 def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progress: bool | None = None,
-            scene: Scene | None = None) -> dict:
-    """Run a case to its end (or failure) and return the summary (also written to summary.json)."""
+            scene: Scene | None = None, resume: bool = False) -> dict:
+    """Run a case to its end (or failure) and return the summary (also written to summary.json).
+    With resume, continue the run in run_dir from its checkpoint (case as given, e.g. a later t_end)."""
     scene = scene if scene is not None else build_scene(case)
     run_dir = Path(run_dir) if run_dir is not None else default_run_dir(case)
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -191,40 +198,74 @@ def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progre
     log = _logger(run_dir, console=not quiet)
     for w in scene.warnings:
         log.warning(w)
-    log.info(f"sph_floating run of '{case.name}': {scene.n_particles} particles ({scene.n_fluid} fluid), "
-             f"c0 = {scene.c0:.4g} m/s, h = {scene.h:.4g} m; components: {', '.join(scene.components)}")
+    log.info(f"sph_floating {'resumed' if resume else 'run'} of '{case.name}': {scene.n_particles} particles "
+             f"({scene.n_fluid} fluid), c0 = {scene.c0:.4g} m/s, h = {scene.h:.4g} m; components: "
+             f"{', '.join(scene.components)}")
 
     sim = Simulation(scene)
-    record = RunRecord(run_dir / "run.h5", case_yaml, [(g.name, g.size) for g in scene.groups])
-    vtu = VTUSeries(run_dir, [g.name for g in scene.groups]) if case.output.vtu else None
     series = SeriesRecorder(log)
     bodies = BodyRecorder(sim) if sim.bodies else None
-    last_snapshot = [None]
+    gauges = None
+    if case.gauges is not None:
+        from .components.gauges import GaugeRecorder
+
+        gauges = GaugeRecorder(scene)
+    diagnostics = Diagnostics(scene, log)
+    schedules = {"snapshots": TimeInterval(case.time.output_every, case.time.start)}
+    if gauges:
+        schedules["gauges"] = TimeInterval(case.gauges.every, case.time.start)
+    if resume:
+        extra = read_checkpoint(run_dir, sim, schedules)
+        series.restore(extra["series"])
+        diagnostics.restore(extra["diagnostics"])
+        record = RunRecord.reopen(run_dir / "run.h5", sim.t)
+        record.f["case"][()] = case_yaml
+        log.info(f"resumed at t = {sim.t:.6g} s, step {sim.step}")
+    else:
+        record = RunRecord(run_dir / "run.h5", case_yaml, [(g.name, g.size) for g in scene.groups])
+    vtu = VTUSeries(run_dir, [g.name for g in scene.groups], record.f["snapshots/time"][:]) if case.output.vtu else None
+    last_snapshot = [sim.step if resume else None]
+
+    def flush_series() -> None:
+        series.flush(record)
+        if bodies:
+            bodies.flush(record)
+        if gauges:
+            gauges.flush(record)
 
     def snapshot(s: Simulation) -> None:
         s.system.ensure_fresh(s.t)
         fields = group_fields(s)
         record.snapshot(s.t, s.step, fields)
-        series.flush(record)
-        if bodies:
-            bodies.flush(record)
+        flush_series()
         if vtu:
             vtu.write(s.t, fields)
         last_snapshot[0] = s.step
 
-    if bodies:
-        sim.add_callback(IterationInterval(1), bodies)
-    sim.add_callback(IterationInterval(case.time.series_every), series)
-    sim.add_callback(IterationInterval(10), StabilityCheck(scene))
-    sim.add_callback(TimeInterval(case.time.output_every, case.time.start), snapshot)
-    show = (not quiet and os.isatty(1)) if progress is None else progress
-    prog = Progress(case.time.start, case.time.t_end, show)
-    sim.add_callback(WallTimeInterval(0.25), prog)
+    def checkpoint(s: Simulation) -> None:
+        flush_series()
+        record.flush()
+        write_checkpoint(run_dir, s, schedules, {"series": series.state(), "diagnostics": diagnostics.state()})
 
     if bodies:
-        bodies(sim)
-    series(sim)
-    snapshot(sim)
+        sim.add_callback(IterationInterval(1), bodies)
+    if gauges:
+        sim.add_callback(schedules["gauges"], gauges)
+    sim.add_callback(IterationInterval(case.time.series_every), series)
+    sim.add_callback(IterationInterval(10), diagnostics)
+    sim.add_callback(schedules["snapshots"], snapshot)
+    sim.add_callback(WallTimeInterval(case.output.checkpoint_every), checkpoint)
+    show = (not quiet and os.isatty(1)) if progress is None else progress
+    prog = Progress(sim.t, case.time.t_end, show)
+    sim.add_callback(WallTimeInterval(0.25), prog)
+
+    if not resume:
+        if bodies:
+            bodies(sim)
+        if gauges:
+            gauges(sim)
+        series(sim)
+        snapshot(sim)
     wall0 = time.perf_counter()
     status, reason, exit_code = "completed", "reached t_end", 0
     try:
@@ -232,17 +273,19 @@ def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progre
     except InstabilityError as exc:
         status, reason, exit_code = "unstable", str(exc), 1
         log.error(reason)
+        write_diagnostic(run_dir, record, sim, diagnostics.flagged)
     except KeyboardInterrupt:
         status, reason, exit_code = "interrupted", "interrupted by the user (Ctrl-C)", 130
         log.warning(reason)
     finally:
         prog.stop()
         wall = time.perf_counter() - wall0
-        if last_snapshot[0] != sim.step:
-            try:
+        if status != "unstable":
+            if last_snapshot[0] != sim.step and status == "completed":
                 snapshot(sim)
-            except Exception:  # a non-finite state still gets its series written
-                series.flush(record)
+            checkpoint(sim)  # the last consistent state: `--resume` continues from here
+        else:
+            flush_series()
         summary = {
             "case": case.name, "status": status, "exit_reason": reason, "exit_code": exit_code,
             "wall_time_s": wall, "loop_wall_time_s": sim.loop_wall, "steps": sim.step,
@@ -254,12 +297,16 @@ def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progre
             "dt_limiter_steps": sim.limiter_steps,
             "max_mach": series.max_mach, "max_density_deviation": series.max_density_deviation,
             "particle_steps_per_s": scene.n_particles * sim.step / max(sim.loop_wall, 1e-9),
-            "warnings": list(scene.warnings) + (["Mach number exceeded 0.1"] if series.mach_warned else []),
+            "warnings": list(scene.warnings) + (["Mach number exceeded 0.1"] if series.mach_warned else [])
+            + diagnostics.warnings,
+            "resumed": resume,
             "run_dir": str(run_dir),
         }
-        record.close(status, summary)
         if bodies:
-            bodies.write_csv(run_dir)
+            bodies.write_csv(run_dir, record)
+        if gauges:
+            gauges.write_csv(run_dir / "gauges.csv", record)
+        record.close(status, summary)
         tmp = run_dir / "summary.json.tmp"
         tmp.write_text(json.dumps(summary, indent=2))
         os.replace(tmp, run_dir / "summary.json")

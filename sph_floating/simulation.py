@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import signal
+import threading
 import time
 
 from .build import Scene
@@ -25,6 +27,8 @@ class Simulation:
 
             self.bodies = BodyCoupling(scene.bodies, scene.gravity)
             components.append(self.bodies)
+        if scene.wavemaker is not None:
+            components.append(scene.wavemaker)
         self.system = FluidSystem(scene, components)
         self.stepper = SSPRK3(self.system)
         self.dt_control = TimeStepControl(self.system, case.numerics, case.time.dt_max)
@@ -52,10 +56,18 @@ class Simulation:
         return dt
 
     def run(self) -> None:
+        """Step to t_end. Ctrl-C is honoured between steps, never inside one, so the state left
+        behind is consistent (and can be checkpointed); it then raises KeyboardInterrupt."""
         tol = 1e-12 * max(1.0, abs(self.t_end))
         start = time.perf_counter()
+        stop = []
+        previous = None
+        if threading.current_thread() is threading.main_thread():
+            previous = signal.signal(signal.SIGINT, lambda *_: stop.append(True))
         try:
             while self.t < self.t_end - tol:
+                if stop:
+                    raise KeyboardInterrupt
                 self.dt = self.stepper.step(self.t, self._choose_dt)
                 if not self.dt > 0.0:
                     raise InstabilityError("time step collapsed to zero")
@@ -65,4 +77,6 @@ class Simulation:
                     if schedule.due(self):
                         fn(self)
         finally:
+            if previous is not None:
+                signal.signal(signal.SIGINT, previous)
             self.loop_wall += time.perf_counter() - start

@@ -85,6 +85,7 @@ class Time(Model):
 
 class Output(Model):
     vtu: bool = Field(True, description="Write VTU snapshots and .pvd collections for ParaView.")
+    checkpoint_every: float = Field(600.0, gt=0.0, le=1.0e6, description="Wall-clock seconds between checkpoints (one is also written at the end and on Ctrl-C).")
 
 
 # --- bodies -----------------------------------------------------------------------------------
@@ -185,6 +186,58 @@ class Body(Model):
         return self
 
 
+# --- waves -------------------------------------------------------------------------------------
+
+
+class PistonWavemaker(Model):
+    """A vertical paddle of boundary particles moving X(t) = A r(t') sin(omega t'), t' = t - t_delay
+    (at rest before), r a half-cosine ramp from 0 to 1 over `ramp_periods` periods. Give either
+    amplitude + omega, or wave_height + period (stroke from Biesel's linear transfer function)."""
+
+    kind: Literal["piston"]
+    x: Coord = Field(description="Mean position of the paddle face [m]; the water lies to its right.")
+    amplitude: float | None = Field(None, gt=0.0, le=10.0, description="Stroke amplitude A = S / 2 [m].")
+    omega: float | None = Field(None, gt=0.0, le=1.0e3, description="Angular frequency [rad/s].")
+    wave_height: float | None = Field(None, gt=0.0, le=10.0, description="Target wave height H [m] (with period).")
+    period: float | None = Field(None, gt=0.0, le=1.0e3, description="Target wave period T [s] (with wave_height).")
+    t_delay: float = Field(0.0, ge=0.0, le=1.0e6, description="The paddle is at rest until this time [s].")
+    ramp_periods: float = Field(0.0, ge=0.0, le=100.0, description="Periods over which the stroke ramps up (0: none).")
+
+    @model_validator(mode="after")
+    def _one_spec(self) -> "PistonWavemaker":
+        by_stroke = self.amplitude is not None and self.omega is not None
+        by_wave = self.wave_height is not None and self.period is not None
+        partial = (self.amplitude is None) != (self.omega is None) or (self.wave_height is None) != (self.period is None)
+        if by_stroke == by_wave or partial:
+            raise ValueError("give either amplitude and omega, or wave_height and period")
+        return self
+
+
+class Beach(Model):
+    """A plane slope of wall particles from (x_start, 0) up to the right wall, damping waves by breaking."""
+
+    x_start: Coord = Field(description="Toe of the slope on the tank bottom [m].")
+    slope: float = Field(gt=0.0, le=5.0, description="Rise over run of the slope.")
+
+
+class Gauge(Model):
+    kind: Literal["elevation", "pressure"] = Field("elevation", description="elevation: free-surface z at x; pressure: p at (x, z).")
+    x: Coord = Field(description="Horizontal position [m].")
+    z: Coord | None = Field(None, description="Height of a pressure probe [m].")
+
+    @model_validator(mode="after")
+    def _z_for_pressure(self) -> "Gauge":
+        if self.kind == "pressure" and self.z is None:
+            raise ValueError("a pressure gauge needs z")
+        return self
+
+
+class Gauges(Model):
+    every: float = Field(gt=0.0, le=1.0e3, description="Sampling interval [s]; steps are shortened to land on it.")
+    probes: dict[Annotated[str, Field(pattern=r"^[A-Za-z][A-Za-z0-9_]*$", max_length=40)], Gauge] = Field(
+        min_length=1, max_length=200, description="Gauges by name.")
+
+
 class Reference(Model):
     """The error metric a validation case is measured by (used by `sphfloat convergence`)."""
 
@@ -207,6 +260,9 @@ class Case(Model):
     time: Time
     output: Output = Field(default_factory=Output)
     reference: Reference | None = Field(None, description="Error metric of a validation case; absent for plain cases.")
+    wavemaker: PistonWavemaker | None = Field(None, description="Piston wavemaker at the left end; absent means none.")
+    beach: Beach | None = Field(None, description="Sloping beach at the right end; absent means none.")
+    gauges: Gauges | None = Field(None, description="Wave gauges and pressure probes; absent means none.")
     bodies: dict[Annotated[str, Field(pattern=r"^[A-Za-z][A-Za-z0-9_]*$", max_length=40)], Body] | None = Field(
         None, description="Rigid bodies by name; absent means no body code is built or run."
     )
@@ -235,6 +291,19 @@ class Case(Model):
             raise ValueError(
                 f"numerics.dx: {dx} asks for about {n_est:.3g} particles, more than the limit {MAX_PARTICLES}"
             )
+        if self.wavemaker is not None:
+            wm = self.wavemaker
+            if not 0.0 < wm.x < L:
+                raise ValueError(f"wavemaker.x: {wm.x} must lie inside the tank (0, {L})")
+            for i, b in enumerate(self.fluid.blocks):
+                if b.x[0] < wm.x - 1e-9:
+                    raise ValueError(f"fluid.blocks.{i}: starts at x = {b.x[0]}, behind the paddle at wavemaker.x = {wm.x}")
+        if self.beach is not None and not 0.0 <= self.beach.x_start < L:
+            raise ValueError(f"beach.x_start: {self.beach.x_start} must lie in [0, {L})")
+        if self.gauges is not None:
+            for name, gauge in self.gauges.probes.items():
+                if not 0.0 <= gauge.x <= L:
+                    raise ValueError(f"gauges.probes.{name}.x: {gauge.x} is outside the tank [0, {L}]")
         if self.bodies:
             for name, body in self.bodies.items():
                 x, z = body.position

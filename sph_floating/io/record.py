@@ -58,6 +58,37 @@ class RunRecord:
                 g.create_dataset(field, (0, *tail), "f8", maxshape=(None, *tail), chunks=(1, *tail))
         self.f.create_group("series")
 
+    @classmethod
+    def reopen(cls, path, t_resume: float) -> "RunRecord":
+        """Open an existing record to continue it, dropping whatever was written after t_resume."""
+        self = cls.__new__(cls)
+        self.f = h5py.File(path, "a")
+        self.f.attrs["completed"] = False
+        self.f.attrs["status"] = "running"
+        tol = 1e-12 * max(1.0, abs(t_resume))
+        times = self.f["snapshots/time"][:]
+        n_snap = int(np.count_nonzero(times <= t_resume + tol))
+        for ds in self.f["snapshots"].values():
+            ds.resize(n_snap, axis=0)
+        for group in self.f["particles"].values():
+            for ds in group.values():
+                ds.resize(n_snap, axis=0)
+
+        def cut(group):
+            if "time" in group:
+                n = int(np.count_nonzero(group["time"][:] <= t_resume + tol))
+                for ds in group.values():
+                    if isinstance(ds, h5py.Dataset):
+                        ds.resize(n, axis=0)
+            for sub in group.values():
+                if isinstance(sub, h5py.Group):
+                    cut(sub)
+
+        for name in ("series", "bodies", "gauges"):
+            if name in self.f:
+                cut(self.f[name])
+        return self
+
     def snapshot(self, t: float, step: int, fields: dict[str, dict[str, np.ndarray]]) -> None:
         _append(self.f["snapshots/time"], [t])
         _append(self.f["snapshots/step"], [step])

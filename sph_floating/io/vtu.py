@@ -31,12 +31,13 @@ def write_pvd(path: Path, entries: list[tuple[float, str]]) -> None:
 
 
 class VTUSeries:
-    def __init__(self, run_dir: Path, groups: list[str]):
+    def __init__(self, run_dir: Path, groups: list[str], existing_times=()):
+        """existing_times: snapshot times already written (a resumed run continues the series)."""
         self.dir = run_dir / "vtu"
         self.dir.mkdir(parents=True, exist_ok=True)
         self.run_dir = run_dir
-        self.entries = {g: [] for g in groups}
-        self.count = 0
+        self.entries = {g: [(float(t), f"vtu/{g}_{n:05d}.vtu") for n, t in enumerate(existing_times)] for g in groups}
+        self.count = len(existing_times)
 
     def write(self, t: float, fields: dict[str, dict[str, np.ndarray]]) -> None:
         for name, d in fields.items():

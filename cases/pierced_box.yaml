@@ -1,0 +1,40 @@
+# yaml-language-server: $schema=../schema/case.schema.json
+name: pierced_box
+description: >
+  The seed's pierced box (Doring et al., Fig. 7 and its table), read as follows. Tank length
+  L = 7.0 m, water depth H = 2.0 m, free-slip walls everywhere (the authors' reply to Kashiwagi),
+  no beach. The box is a square hollow section: outer side L_E = 1.5 m, inner side L_I = 1.0 m
+  (walls 0.25 m thick), of solid density 100 kg/m^3, with a point mass m = 1050 kg/m at the middle
+  of its bottom wall to keep it upright; its bottom starts H_init = 0.03 m above the water and
+  its centre d_init = 2.5 m from the paddle. The opening, L_H = 0.375 m wide, pierces the wall
+  facing the wavemaker; its lower edge is 0.0625 m above the box centre, about 3.5 cm above the
+  still waterline of the dry box (draft 0.777 m), so the waves (A = 0.05 m, omega = 5.55 rad/s,
+  T = 1.13 s, deep water: wavelength 2.0 m, linear height 0.2 m) spill water in, which then
+  sloshes inside. Mass 1166 kg/m in all (115.6 kg/m of solid), centre of gravity 0.565 m below (and 5 mm right of)
+  the box centre.
+tank: {length: 7.0, height: 4.0}
+fluid:
+  density: 1000.0
+  sound_speed: auto
+  blocks:
+    - {x: [0.2, 7.0], z: [0.0, 2.0]}
+wavemaker: {kind: piston, x: 0.2, amplitude: 0.05, omega: 5.55, ramp_periods: 1.0}
+bodies:
+  pierced_box:
+    shape:
+      kind: pierced_box
+      outer_width: 1.5
+      outer_height: 1.5
+      inner_width: 1.0
+      inner_height: 1.0
+      openings: [{wall: left, center: 0.25, width: 0.375}]
+    density: 100.0
+    point_masses: [{mass: 1050.0, position: [0.0, -0.625]}]
+    position: [2.705, 2.215]
+gauges:
+  every: 0.02
+  probes:
+    upstream: {x: 1.5}
+numerics: {dx: 0.04, h_over_dx: 1.3, viscosity_alpha: 0.02}
+time: {t_end: 6.0, output_every: 0.05}
+output: {vtu: true}

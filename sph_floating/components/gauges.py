@@ -1,0 +1,87 @@
+"""Wave gauges (free-surface elevation at x) and pressure probes (pressure at a point).
+
+Elevation: along the vertical through the gauge, the fluid fraction C(z) = sum_j V_j W(x_g - x_j)
+(about 1 inside the water, 0 outside) is sampled every dx/4; the surface is where C falls
+through 1/2, the first time above the first point where C exceeds 3/4. Spray above a gap, and
+drops below the surface, do not move it. eta = z_surface - still-water level at t = start.
+Pressure: the same interpolation as on walls, with zero acceleration.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+class GaugeRecorder:
+    def __init__(self, scene):
+        case = scene.case
+        self.names = list(case.gauges.probes)
+        self.specs = [case.gauges.probes[n] for n in self.names]
+        dx = scene.dx
+        self.volume = dx * dx
+        zs = np.arange(0.25 * dx, case.tank.height + 2 * scene.h, 0.25 * dx)
+        self.zs = zs
+        lines, probes = [], []
+        for spec in self.specs:
+            if spec.kind == "elevation":
+                lines.append(np.column_stack([np.full(len(zs), spec.x), zs]))
+            else:
+                probes.append([spec.x, spec.z])
+        self.elev_index = [i for i, s in enumerate(self.specs) if s.kind == "elevation"]
+        self.probe_index = [i for i, s in enumerate(self.specs) if s.kind == "pressure"]
+        self.points = np.ascontiguousarray(np.concatenate(lines + ([np.array(probes)] if probes else [])))
+        self.acc = np.zeros_like(self.points)
+        self.still_level = [self._still_level(case, s.x) for s in self.specs]
+        self.rows: list[list[float]] = []
+
+    @staticmethod
+    def _still_level(case, x: float) -> float:
+        tops = [b.z[1] for b in case.fluid.blocks if b.x[0] <= x <= b.x[1]]
+        return max(tops) if tops else float("nan")
+
+    def surface(self, fraction: np.ndarray) -> float:
+        wet = np.nonzero(fraction > 0.75)[0]
+        if len(wet) == 0:
+            return float("nan")
+        k0 = wet[0]
+        below = np.nonzero(fraction[k0:] < 0.5)[0]
+        if len(below) == 0:
+            return float(self.zs[-1])
+        k = k0 + below[0]
+        f0, f1 = fraction[k - 1], fraction[k]
+        return float(self.zs[k - 1] + (f0 - 0.5) / (f0 - f1) * (self.zs[k] - self.zs[k - 1]))
+
+    def sample(self, system) -> list[float]:
+        p, wsum = system.interpolate_pressure(self.points, self.acc)
+        values = [0.0] * len(self.specs)
+        n = len(self.zs)
+        for j, i in enumerate(self.elev_index):
+            values[i] = self.surface(wsum[j * n:(j + 1) * n] * self.volume) - self.still_level[i]
+        base = n * len(self.elev_index)
+        for j, i in enumerate(self.probe_index):
+            values[i] = float(p[base + j])
+        return values
+
+    def __call__(self, sim) -> None:
+        sim.system.ensure_fresh(sim.t)
+        row = [sim.t] + self.sample(sim.system)
+        self.rows.append(row)
+
+    def flush(self, record) -> None:
+        if not self.rows:
+            return
+        a = np.array(self.rows, float)
+        for i, (name, spec) in enumerate(zip(self.names, self.specs)):
+            record.append_series(f"gauges/{name}", {"time": a[:, 0], "eta" if spec.kind == "elevation" else "p": a[:, i + 1]})
+        self.rows = []
+
+    def write_csv(self, path, record) -> None:
+        """gauges.csv from run.h5 (the whole history, also across a resume)."""
+        cols = [record.f[f"gauges/{self.names[0]}/time"][:]]
+        for name, spec in zip(self.names, self.specs):
+            cols.append(record.f[f"gauges/{name}/{'eta' if spec.kind == 'elevation' else 'p'}"][:])
+        head = ["time [s]"] + [f"{n} [{'m' if s.kind == 'elevation' else 'Pa'}]" for n, s in zip(self.names, self.specs)]
+        with open(path, "w") as fh:
+            fh.write(",".join(head) + "\n")
+            for row in np.column_stack(cols):
+                fh.write(",".join("%.9g" % v for v in row) + "\n")

@@ -1,0 +1,112 @@
+"""Piston wavemaker: linear wave theory for its stroke, and its paddle as a moving wall.
+
+Dispersion: omega^2 = g k tanh(k h). Biesel's piston transfer function:
+    H / S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh),   S = 2 A.
+Paddle motion: X(t) = A r(t') sin(omega t'), t' = t - t_delay > 0, ramp r = (1 - cos(pi t' / T_r)) / 2
+for t' < T_r, then 1.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..case.models import PistonWavemaker
+
+
+def wavenumber(omega: float, depth: float, gravity: float) -> float:
+    """Solve omega^2 = g k tanh(k h) by Newton's method from the deep-water guess."""
+    k = max(omega * omega / gravity, omega / math.sqrt(gravity * depth))
+    for _ in range(100):
+        t = math.tanh(k * depth)
+        f = gravity * k * t - omega * omega
+        df = gravity * (t + k * depth * (1.0 - t * t))
+        step = f / df
+        k -= step
+        if abs(step) < 1e-14 * k:
+            break
+    return k
+
+
+def biesel_height_over_stroke(kh: float) -> float:
+    return 2.0 * (math.cosh(2 * kh) - 1.0) / (math.sinh(2 * kh) + 2 * kh)
+
+
+@dataclass(frozen=True)
+class WaveTarget:
+    """The linear wave a paddle stroke makes in water of depth h."""
+
+    amplitude: float  # of the paddle, A = S / 2
+    omega: float
+    depth: float
+    k: float
+    height: float
+
+    @property
+    def wavelength(self) -> float:
+        return 2 * math.pi / self.k
+
+    @property
+    def period(self) -> float:
+        return 2 * math.pi / self.omega
+
+    @property
+    def steepness(self) -> float:
+        return self.height / self.wavelength
+
+    @property
+    def breaking_steepness(self) -> float:
+        """Miche's limit H/L = 0.142 tanh(kh)."""
+        return 0.142 * math.tanh(self.k * self.depth)
+
+
+def wave_target(spec: PistonWavemaker, depth: float, gravity: float) -> WaveTarget:
+    if spec.omega is not None:
+        omega = spec.omega
+        k = wavenumber(omega, depth, gravity)
+        amplitude = spec.amplitude
+        height = 2 * amplitude * biesel_height_over_stroke(k * depth)
+    else:
+        omega = 2 * math.pi / spec.period
+        k = wavenumber(omega, depth, gravity)
+        height = spec.wave_height
+        amplitude = 0.5 * height / biesel_height_over_stroke(k * depth)
+    return WaveTarget(amplitude, omega, depth, k, height)
+
+
+class Piston:
+    """The paddle's boundary particles follow X(t); a component of the coupled system (no state)."""
+
+    def __init__(self, spec: PistonWavemaker, target: WaveTarget, start: int, stop: int, x0: np.ndarray):
+        self.spec, self.target = spec, target
+        self.start, self.stop = start, stop
+        self.x0 = x0.copy()  # particle positions at X = 0
+        self.state: list = []
+        self.rates: list = []
+
+    def motion(self, t: float) -> tuple[float, float, float]:
+        """Displacement, velocity and acceleration of the paddle at time t."""
+        tau = t - self.spec.t_delay
+        if tau <= 0.0:
+            return 0.0, 0.0, 0.0
+        a, w = self.target.amplitude, self.target.omega
+        t_ramp = self.spec.ramp_periods * self.target.period
+        if t_ramp > 0.0 and tau < t_ramp:
+            c = math.pi / t_ramp
+            r, r1, r2 = 0.5 * (1 - math.cos(c * tau)), 0.5 * c * math.sin(c * tau), 0.5 * c * c * math.cos(c * tau)
+        else:
+            r, r1, r2 = 1.0, 0.0, 0.0
+        s, co = math.sin(w * tau), math.cos(w * tau)
+        return (a * r * s, a * (r1 * s + r * w * co), a * (r2 * s + 2 * r1 * w * co - r * w * w * s))
+
+    def place(self, t: float, system) -> None:
+        x, v, acc = self.motion(t)
+        sl = slice(self.start, self.stop)
+        system.x[sl, 0] = self.x0[:, 0] + x
+        system.v[sl, 0] = v
+        system.wall_acc[sl, 0] = acc
+
+    def after_fluid(self, t: float, system) -> None:
+        pass

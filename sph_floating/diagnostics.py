@@ -1,0 +1,141 @@
+"""Health checks of a run, called on a schedule (every few steps), never inside the kernels.
+
+Fatal conditions raise InstabilityError with the likely cause and the fix, after marking the
+offending particles (`flagged`) for the diagnostic snapshot. Warnings are logged once each and
+listed in summary.json.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .kernels.fluid import count_nonfinite
+from .simulation import InstabilityError
+
+DENSITY_WARN, DENSITY_FATAL = 0.03, 0.2
+DT_COLLAPSE = 1e-3  # fatal when dt falls below this fraction of the first step's dt
+ACCEL_JUMP = 100.0  # warn when a body's acceleration jumps by this factor over its running scale
+ENERGY_GROWTH = 0.05
+
+
+class Diagnostics:
+    def __init__(self, scene, log):
+        self.scene = scene
+        self.log = log
+        self.lower = np.array(scene.grid_lower)
+        self.upper = np.array(scene.grid_upper)
+        self.warned: dict[str, str] = {}
+        self.flagged = np.zeros(scene.n_fluid, bool)
+        self.dt_first = None
+        self.accel_scale = None
+        # energy may only grow where something drives the flow
+        driven = scene.wavemaker is not None or any(b.spec.motion == "prescribed" for b in scene.bodies)
+        self.closed = not driven
+        self.energy0 = None
+        self.energy_scale = 0.0
+        self.body_solids = None
+
+    def state(self) -> dict:
+        return {"warned": self.warned, "dt_first": self.dt_first, "energy0": self.energy0,
+                "energy_scale": self.energy_scale,
+                "accel_scale": None if self.accel_scale is None else self.accel_scale.tolist()}
+
+    def restore(self, state: dict) -> None:
+        self.warned, self.dt_first = dict(state["warned"]), state["dt_first"]
+        self.energy0, self.energy_scale = state["energy0"], state["energy_scale"]
+        self.accel_scale = None if state["accel_scale"] is None else np.array(state["accel_scale"])
+
+    def warn(self, key: str, message: str) -> None:
+        if key not in self.warned:
+            self.warned[key] = message
+            self.log.warning(message)
+
+    @property
+    def warnings(self) -> list[str]:
+        return list(self.warned.values())
+
+    def fail(self, message: str, flagged: np.ndarray | None = None) -> None:
+        if flagged is not None:
+            self.flagged = flagged
+        raise InstabilityError(message)
+
+    def __call__(self, sim) -> None:
+        sys = sim.system
+        nf = sys.nf
+        at = f"at t = {sim.t:.6g} s (step {sim.step})"
+        if count_nonfinite(sys.rho[:nf]) + count_nonfinite(sys.v[:nf].reshape(-1)):
+            bad = ~np.isfinite(sys.rho[:nf]) | ~np.isfinite(sys.v[:nf]).all(1)
+            self.fail(f"non-finite density or velocity in {bad.sum()} fluid particles {at}. Likely cause: "
+                      "the time step is too large for the forces or c0 too low; lower numerics.cfl, "
+                      "raise fluid.sound_speed or refine numerics.dx", bad)
+        x = sys.x[:nf]
+        out = (x < self.lower).any(1) | (x > self.upper).any(1)
+        if out.any():
+            self.fail(f"{out.sum()} fluid particles left the domain {at}. Likely cause: particles crossed a "
+                      "wall or were thrown out by a pressure blow-up; refine numerics.dx, lower numerics.cfl, "
+                      "or raise tank.height if the splash is real", out)
+        dev = sys.max_density_deviation()
+        if dev > DENSITY_FATAL:
+            rho = sys.rho[:nf] / self.scene.rho0 - 1
+            self.fail(f"density deviates {dev:.1%} from rho0 {at}: the flow is no longer weakly compressible; "
+                      "raise fluid.sound_speed", np.abs(rho) > DENSITY_FATAL)
+        if dev > DENSITY_WARN:
+            self.warn("density", f"density deviation {dev:.1%} exceeds {DENSITY_WARN:.0%} {at}; raise fluid.sound_speed")
+        dt = sim.dt_control.last
+        if self.dt_first is None:
+            self.dt_first = dt
+        elif dt < DT_COLLAPSE * self.dt_first:
+            self.fail(f"time step collapsed to {dt:.3g} s ({dt / self.dt_first:.1e} of the first, set by the "
+                      f"{sim.dt_control.limiter} limit) {at}. Likely cause: particles are crushed against a wall "
+                      "or body (a body overlapping the water at release, an under-resolved impact); refine "
+                      "numerics.dx or release the body clear of the water")
+        if sim.bodies is not None:
+            self._bodies(sim, at)
+        if self.closed:
+            self._energy(sim, at)
+
+    def _bodies(self, sim, at: str) -> None:
+        acc = np.abs(sim.bodies.qddot[:, :2]).max(1)
+        g = max(self.scene.gravity, 1e-9)
+        if self.accel_scale is None:
+            self.accel_scale = np.maximum(acc, g)
+        jump = acc > ACCEL_JUMP * self.accel_scale
+        for k in np.nonzero(jump)[0]:
+            name = sim.bodies.bodies[k].name
+            self.warn(f"jump-{name}", f"body '{name}' acceleration jumped to {acc[k]:.3g} m/s2 "
+                      f"({acc[k] / self.accel_scale[k]:.0f} x its running scale) {at}; its loads may be "
+                      "under-resolved: refine numerics.dx or name numerics.density_diffusion")
+        self.accel_scale = np.maximum(0.99 * self.accel_scale + 0.01 * acc, g)
+        self._fluid_in_bodies(sim, at)
+
+    def _fluid_in_bodies(self, sim, at: str) -> None:
+        from .build import _world_solid
+
+        x = sim.system.x[: sim.system.nf]
+        for k, body in enumerate(sim.bodies.bodies):
+            inside = _world_solid(body, sim.bodies.q[k]).contains(x)
+            n = int(inside.sum())
+            if n:
+                self.flagged |= inside
+                self.warn(f"inside-{body.name}", f"{n} fluid particles are inside body '{body.name}' {at}: the "
+                          "body wall leaks; refine numerics.dx or lower numerics.cfl")
+
+    def _energy(self, sim, at: str) -> None:
+        sys = sim.system
+        nf = sys.nf
+        g = self.scene.gravity
+        e = sys.kinetic_energy() + g * float(np.dot(sys.m[:nf], sys.x[:nf, 1]))
+        if sim.bodies is not None:
+            for k, body in enumerate(sim.bodies.bodies):
+                qd = sim.bodies.qdot[k]
+                e += 0.5 * body.props.mass * (qd[0] ** 2 + qd[1] ** 2) + 0.5 * body.props.inertia * qd[2] ** 2
+                e += body.props.mass * g * sim.bodies.q[k, 1]
+        if self.energy0 is None:
+            self.energy0 = e
+            self.energy_scale = max(float(sys.m[:nf].sum()) * g * self.scene.dx, 1e-30)
+        self.energy_scale = max(self.energy_scale, sys.kinetic_energy())
+        if e - self.energy0 > ENERGY_GROWTH * self.energy_scale and math.isfinite(e):
+            self.warn("energy", f"mechanical energy grew by {e - self.energy0:.3g} J/m in a closed, unforced tank "
+                      f"{at}: a sign of instability; lower numerics.cfl or raise fluid.sound_speed")

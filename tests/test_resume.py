@@ -1,0 +1,56 @@
+"""Restart: a run resumed from its checkpoint gives the uninterrupted result, bit for bit."""
+
+import h5py
+import numpy as np
+
+from sph_floating.cli import main
+
+from .conftest import CASES
+
+BASE = ["--quiet", "--set", "numerics.dx=0.01", "--set", "time.output_every=0.01", "--set", "output.vtu=false"]
+
+
+def _final(run_dir):
+    with h5py.File(run_dir / "run.h5") as f:
+        out = {k: f[f"particles/{g}/{k}"][-1] for g in f["particles"] for k in ("x", "v", "rho")}
+        out["times"] = f["snapshots/time"][:]
+        out["series"] = f["series/time"][:]
+        if "bodies" in f:
+            out["body"] = f["bodies/box/position"][:]
+        return out, dict(f.attrs)
+
+
+def _compare(tmp_path, case, extra=()):
+    full, part = tmp_path / "full", tmp_path / "part"
+    assert main(["run", str(case), "--out", str(full), *BASE, *extra, "--set", "time.t_end=0.04"]) == 0
+    assert main(["run", str(case), "--out", str(part), *BASE, *extra, "--set", "time.t_end=0.02"]) == 0
+    assert (part / "checkpoint.h5").exists()
+    assert main(["run", "--resume", str(part), "--quiet", "--set", "time.t_end=0.04"]) == 0
+    a, _ = _final(full)
+    b, attrs = _final(part)
+    assert attrs["completed"]
+    for key in a:
+        assert np.array_equal(a[key], b[key]), key
+
+
+def test_resume_is_bit_for_bit(tmp_path):
+    _compare(tmp_path, CASES / "dam_break.yaml")
+
+
+def test_resume_with_a_body_is_bit_for_bit(tmp_path):
+    case = tmp_path / "box.yaml"
+    case.write_text("""
+name: box
+tank: {length: 1.0, height: 0.6}
+fluid: {sound_speed: 15.0, blocks: [{x: [0.0, 1.0], z: [0.0, 0.3]}]}
+bodies:
+  box: {shape: {kind: box, width: 0.3, height: 0.1}, density: 500.0, position: [0.5, 0.34]}
+numerics: {dx: 0.02}
+time: {t_end: 0.04, output_every: 0.01}
+""")
+    _compare(tmp_path, case)
+
+
+def test_resume_needs_a_checkpoint(tmp_path, capsys):
+    assert main(["run", "--resume", str(tmp_path)]) == 2
+    assert "no checkpoint.h5" in capsys.readouterr().err
