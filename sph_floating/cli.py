@@ -1,4 +1,4 @@
-"""`sphfloat` command line: run, validate, schema.
+"""`sphfloat` command line: run, validate, schema; postprocess, export, convergence, sweep.
 
 Exit codes: 0 success, 1 the run failed (instability), 2 bad command line or case, 130 interrupted.
 """
@@ -46,7 +46,42 @@ def _parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("schema", help="write the JSON Schema of the case format")
     s.add_argument("-o", "--output", type=Path, help="file to write (default: standard output)")
+    _post_parsers(sub)
     return p
+
+
+def _post_parsers(sub) -> None:
+    """Post-processing and batch commands (sph_floating.postprocess)."""
+    pp = sub.add_parser("postprocess", help="plot body motions and loads, gauges and diagnostics of runs")
+    pp.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR", help="run directories; several overlay")
+    pp.add_argument("--compare", action="append", default=[], type=Path, metavar="FILE.csv",
+                    help="reference data to overlay (columns: time, then az, alpha, eta:<gauge>, ...; repeatable)")
+    pp.add_argument("--filter", type=float, metavar="SECONDS",
+                    help="low-pass the accelerations with a centred moving average of this width")
+    pp.add_argument("--pdf", action="store_true", help="also write PDF figures")
+    pp.add_argument("--out", type=Path, help="folder for the figures (default RUN_DIR/plots of the first run)")
+    pp.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
+
+    ex = sub.add_parser("export", help="regenerate outputs of a run from its run.h5")
+    ex.add_argument("run_dir", type=Path, metavar="RUN_DIR")
+    ex.add_argument("--vtu", action="store_true", help="VTU snapshots and <group>.pvd (as output.vtu = true writes)")
+    ex.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
+
+    cv = sub.add_parser("convergence", help="run a case at several dx and tabulate its reference error")
+    cv.add_argument("case", help="case file (YAML) with a `reference:` section")
+    cv.add_argument("--dx", type=float, nargs="+", required=True, metavar="DX", help="particle spacings [m]")
+    cv.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
+                    help="override a case field of every run (repeatable)")
+    cv.add_argument("--out", type=Path, help="study folder (default runs/convergence-<case>-<timestamp>)")
+    cv.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
+
+    sw = sub.add_parser("sweep", help="run a case over a grid of overrides; summaries into sweep.csv")
+    sw.add_argument("sweep_file", type=Path, metavar="SWEEP.yaml")
+    sw.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler, e.g. tcp://host:8786 (needs dask.distributed)")
+    sw.add_argument("--workers", type=int, default=1,
+                    help="local processes at once (default 1: each run already uses every numba thread)")
+    sw.add_argument("--out", type=Path, help="sweep folder (default: `out` of the sweep file, or runs/sweep-<name>-<timestamp>)")
+    sw.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -83,6 +118,8 @@ def _dispatch(args) -> int:
         else:
             print(text)
         return 0
+    if args.command in ("postprocess", "export", "convergence", "sweep"):
+        return _dispatch_post(args)
 
     from .case.loading import load_case
 
@@ -109,6 +146,42 @@ def _dispatch(args) -> int:
               f"{summary['particle_steps_per_s']:.3g} particle-steps/s -> {summary['run_dir']}")
         return summary["exit_code"]
     raise UsageError(f"unknown command {args.command}")
+
+
+def _dispatch_post(args) -> int:
+    if args.command == "postprocess":
+        from .postprocess.compare import read_compare
+        from .postprocess.figures import postprocess
+        from .postprocess.rundata import load_run
+
+        if args.filter is not None and not args.filter > 0:
+            raise UsageError(f"--filter: the window must be a positive number of seconds, got {args.filter}")
+        runs = [load_run(d) for d in args.run_dirs]
+        compares = [read_compare(c) for c in args.compare]
+        for path in postprocess(runs, args.out or args.run_dirs[0] / "plots", compares, args.filter, args.pdf):
+            print(path)
+        return 0
+    if args.command == "export":
+        from .postprocess.export import export_vtu
+
+        if not args.vtu:
+            raise UsageError("export: name what to export: --vtu")
+        for path in export_vtu(args.run_dir):
+            print(path)
+        return 0
+    if args.command == "convergence":
+        from .postprocess.convergence import markdown_table, run_study
+
+        study = run_study(args.case, args.dx, args.set, args.out)
+        print(markdown_table(study))
+        for path in study.files:
+            print(path)
+        return 0
+    from .postprocess.sweep import run_sweep
+
+    rows, path = run_sweep(args.sweep_file, args.out, args.scheduler, args.workers)
+    print(path)
+    return 0 if all(r["status"] == "completed" for r in rows) else 1
 
 
 if __name__ == "__main__":
