@@ -1,0 +1,135 @@
+"""Error metrics (exact on synthetic data) and `sphfloat convergence` on tiny runs."""
+
+import math
+
+import numpy as np
+import pytest
+
+from sph_floating.case.loading import CaseError, load_case, validate_case
+from sph_floating.cli import main
+from sph_floating.run import execute
+from sph_floating.validation import metrics
+from sph_floating.validation.references import ZHAO_FALTINSEN_30DEG
+
+from .conftest import CASES
+
+TINY = ["--set", "time.t_end=0.01", "--set", "time.output_every=0.005"]
+
+
+def test_hydrostatic_error_is_zero_on_the_exact_field():
+    z = np.linspace(0.005, 0.295, 30)
+    exact = 1000.0 * 9.81 * (0.3 - z)
+    assert metrics.hydrostatic_pressure_error(z, exact, 1000.0, 9.81, 0.3) == 0.0
+    assert metrics.hydrostatic_pressure_error(z, 1.01 * exact, 1000.0, 9.81, 0.3) == pytest.approx(0.01)
+
+
+def test_archimedes_height_of_a_box_and_a_wedge():
+    c = validate_case(_base(bodies={"box": {"shape": {"kind": "box", "width": 0.4, "height": 0.2}, "density": 500.0,
+                                            "position": [1.0, 0.4]}}))
+    shape = c.bodies["box"].shape
+    draft = 500.0 * 0.4 * 0.2 / (1000.0 * 0.4)
+    level = 0.3 + 0.4 * draft / 2.0
+    # tests/test_bodies.py: z_cg = h0 + A_sub / L - d + H / 2
+    assert metrics.archimedes_cg_height(shape, 0.0, 40.0, 1000.0, level) == pytest.approx(level - draft + 0.1)
+    wedge = validate_case(_base(bodies={"w": {"shape": {"kind": "wedge", "deadrise_deg": 45.0, "breadth": 0.6},
+                                              "mass": 10.0, "position": [1.0, 0.5]}})).bodies["w"].shape
+    d = math.sqrt(0.01)  # area d^2 / tan(45 deg) = 0.01 m^2
+    assert metrics.archimedes_cg_height(wedge, 0.2, 10.0, 1000.0, 0.3) == pytest.approx(0.3 - d + 0.2)
+
+
+def test_wedge_coefficient_is_exact_for_a_linear_force():
+    t = np.linspace(0.0, 0.05, 500)
+    coef, n = metrics.wedge_force_coefficient(t, ZHAO_FALTINSEN_30DEG * 1000.0 * 2.0**3 * t, 2.0, 1000.0, 30.0, 0.005)
+    assert coef == pytest.approx(ZHAO_FALTINSEN_30DEG, rel=1e-12) and 0 < n < len(t)
+    assert math.isnan(metrics.wedge_force_coefficient(t, t, 2.0, 1000.0, 30.0, 1.0)[0])  # window empty
+
+
+@pytest.mark.parametrize("h", [(0.04, 0.02, 0.01), (0.03, 0.02, 0.01)])
+def test_richardson_recovers_order_and_limit(h):
+    h = np.array(h)
+    q = 1.0 + 0.5 * h**2
+    q_ext, p, err = metrics.richardson(h, q)
+    assert p == pytest.approx(2.0, rel=1e-6) and q_ext == pytest.approx(1.0, rel=1e-9)
+    assert err == pytest.approx(0.5 * h**2, rel=1e-5)
+    # oscillating: no order, errors against the finest run
+    q_ext, p, err = metrics.richardson(h, [1.0, 1.1, 1.05])
+    assert math.isnan(p) and q_ext == 1.05
+
+
+def test_observed_orders():
+    dx = np.array([0.04, 0.02, 0.01])
+    orders = metrics.observed_orders(dx, 3.0 * dx**1.5)
+    assert math.isnan(orders[0]) and orders[1:] == pytest.approx([1.5, 1.5])
+
+
+def test_quantity_names_are_checked():
+    case = load_case(CASES / "wedge.yaml")
+    q = metrics.parse_quantity("bodies.wedge.max_acceleration_z", case)
+    assert (q.source, q.name, q.stat, q.field, q.component) == ("bodies", "wedge", "max", "acceleration", 1)
+    assert metrics.parse_quantity("series.final_kinetic_energy", case).field == "kinetic_energy"
+    assert metrics.parse_quantity("summary.max_mach", case).name == "max_mach"
+    for bad in ("bodies.hull.max_angle", "bodies.wedge.top_angle", "bodies.wedge.max_acceleration", "x"):
+        with pytest.raises(CaseError, match="reference.quantity"):
+            metrics.parse_quantity(bad, case)
+
+
+def _base(**kw):
+    base = {"name": "t", "tank": {"length": 2.0, "height": 0.6},
+            "fluid": {"sound_speed": 15.0, "blocks": [{"x": [0.0, 2.0], "z": [0.0, 0.3]}]},
+            "numerics": {"dx": 0.05}, "time": {"t_end": 0.02, "output_every": 0.01}, "output": {"vtu": False}}
+    base.update(kw)
+    return base
+
+
+def test_body_metrics_on_tiny_runs(tmp_path):
+    box = validate_case(_base(bodies={"box": {"shape": {"kind": "box", "width": 0.4, "height": 0.2},
+                                              "density": 500.0, "position": [1.0, 0.4]}},
+                              reference={"metric": "archimedes_draft"}))
+    execute(box, tmp_path / "box", quiet=True, progress=False)
+    res = metrics.evaluate(box, tmp_path / "box")
+    assert math.isfinite(res.error) and res.unit == "dx"
+    height = 0.2 * math.tan(math.radians(30))
+    wedge = validate_case(_base(
+        tank={"length": 1.0, "height": 0.8}, numerics={"dx": 0.02},
+        fluid={"gravity": 0.0, "sound_speed": 30.0, "blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.4]}]},
+        bodies={"wedge": {"shape": {"kind": "wedge", "deadrise_deg": 30.0, "breadth": 0.4}, "mass": 10.0,
+                          "position": [0.5, 0.4 + 2 * height / 3], "motion": "prescribed",
+                          "prescribed": {"velocity": [0.0, -1.0]}}},
+        time={"t_end": 0.09, "output_every": 0.03}, reference={"metric": "wedge_force_zhao_faltinsen"}))
+    execute(wedge, tmp_path / "wedge", quiet=True, progress=False)
+    res = metrics.evaluate(wedge, tmp_path / "wedge")
+    assert math.isfinite(res.error) and 0 < res.value < 100, res
+
+
+@pytest.mark.parametrize("case, dxs, extra", [
+    ("dam_break.yaml", ["0.02", "0.01"], []),
+    ("still_water.yaml", ["0.05", "0.03"], []),
+    ("dam_break.yaml", ["0.04", "0.02", "0.01"],
+     ["--set", "reference.metric=richardson", "--set", "reference.quantity=series.max_kinetic_energy"]),
+])
+def test_convergence_command_writes_table_and_plot(tmp_path, capsys, case, dxs, extra):
+    out = tmp_path / "study"
+    assert main(["convergence", str(CASES / case), "--dx", *dxs, "--out", str(out), *TINY, *extra]) == 0
+    printed = capsys.readouterr().out
+    assert "| dx [m] | particles | steps | wall time [s] |" in printed
+    for name in ("convergence.csv", "convergence.md", "convergence.png"):
+        assert (out / name).stat().st_size > 0
+    lines = (out / "convergence.csv").read_text().splitlines()
+    assert lines[0] == "dx,particles,steps,wall_time_s,status,value,error,observed_order"
+    rows = [line.split(",") for line in lines[1:]]
+    assert [float(r[0]) for r in rows] == sorted(map(float, dxs), reverse=True)
+    assert all(r[4] == "completed" and math.isfinite(float(r[6])) for r in rows)
+    assert all((out / f"dx-{float(d):g}" / "summary.json").exists() for d in dxs)
+    assert not any((out / f"dx-{float(d):g}" / "vtu").exists() for d in dxs)
+
+
+def test_convergence_rejects_what_it_cannot_measure(tmp_path, capsys):
+    out = tmp_path / "study"
+    args = ["convergence", str(CASES / "dam_break.yaml"), "--out", str(out), *TINY]
+    assert main([*args, "--dx", "0.02"]) == 2
+    assert main([*args, "--dx", "0.02", "0.01", "--set", "reference.metric=biesel_wave_height"]) == 2
+    assert main([*args, "--dx", "0.02", "0.01", "--set", "reference.metric=archimedes_draft"]) == 2
+    assert main([*args, "--dx", "0.02", "0.01", "--set", "reference.metric=richardson"]) == 2
+    err = capsys.readouterr().err
+    assert "at least two" in err and "biesel_wave_height" in err and "exactly one body" in err and "quantity" in err
+    assert not out.exists()

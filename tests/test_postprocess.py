@@ -1,0 +1,113 @@
+"""`sphfloat postprocess` figures, the --compare format and `sphfloat export --vtu`."""
+
+import shutil
+
+import h5py
+import meshio
+import numpy as np
+import pytest
+
+from sph_floating.case.loading import validate_case
+from sph_floating.cli import UsageError, main
+from sph_floating.postprocess.compare import read_compare
+from sph_floating.run import BODY_FIELDS, BODY_UNITS, execute
+
+from .conftest import CASES
+
+TINY = ["--set", "numerics.dx=0.02", "--set", "time.t_end=0.01", "--set", "time.output_every=0.005"]
+
+
+def _box_run(path, dx):
+    case = validate_case({
+        "name": "box", "tank": {"length": 1.0, "height": 0.5},
+        "fluid": {"sound_speed": 15.0, "blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.2]}]},
+        "bodies": {"box": {"shape": {"kind": "box", "width": 0.2, "height": 0.1}, "density": 500.0,
+                           "position": [0.5, 0.24]}},
+        "numerics": {"dx": dx}, "time": {"t_end": 0.03, "output_every": 0.01}, "output": {"vtu": False}})
+    execute(case, path, quiet=True, progress=False)
+    return path
+
+
+@pytest.fixture(scope="module")
+def box_runs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("box")
+    return _box_run(root / "coarse", 0.025), _box_run(root / "fine", 0.02)
+
+
+def test_compare_format(tmp_path):
+    f = tmp_path / "ref.csv"
+    f.write_text("# Xu et al. (1998), digitised\ntime [s],az [m/s2],alpha:box,eta:g1\n"
+                 "0.0,1.0,,0.0\n0.1,2.0,3.0,\n\n0.2,nan,4.0,0.5\n")
+    cmp = read_compare(f)
+    cols = {(c.quantity, c.target): c for c in cmp.columns}
+    assert set(cols) == {("az", None), ("alpha", "box"), ("eta", "g1")}
+    assert cols[("az", None)].values.tolist() == [1.0, 2.0]  # missing cells dropped
+    assert cols[("alpha", "box")].time.tolist() == [0.1, 0.2]
+    assert cmp.find("alpha", "box") and not cmp.find("alpha", "other") and cmp.find("az", "any")
+    # a run's own body CSV is a compare file
+    f.write_text(",".join(f"{n} [{u}]" for n, u in zip(BODY_FIELDS, BODY_UNITS)) + "\n" + ",".join(["0"] * 13) + "\n")
+    assert [c.quantity for c in read_compare(f).columns] == list(BODY_FIELDS[1:])
+    for text, msg in (("t,speed\n0,1\n", "unknown quantity 'speed'"), ("t,az\n", "at least one data line"),
+                      ("t,az\n0,x\n", "line 2: 'x' is not a number")):
+        f.write_text(text)
+        with pytest.raises(UsageError, match=msg):
+            read_compare(f)
+
+
+def test_postprocess_body_runs_with_compare_and_filter(box_runs, tmp_path, capsys):
+    coarse, fine = box_runs
+    ref = tmp_path / "theory.csv"
+    t = np.linspace(0.0, 0.03, 7)
+    ref.write_text("time,az,z:box,fz\n" + "".join(f"{a},{-9.81},{0.24 - 4.9 * a * a},0\n" for a in t))
+    assert main(["postprocess", str(coarse), str(fine), "--compare", str(ref), "--filter", "0.004", "--pdf"]) == 0
+    printed = capsys.readouterr().out.split()
+    expected = [f"box_{k}" for k in ("acceleration", "motion", "loads")] + ["diagnostics"]
+    assert printed == [str(coarse / "plots" / f"{n}.{e}") for n in expected for e in ("png", "pdf")]
+    for p in printed:
+        assert (coarse / "plots" / p.rsplit("/", 1)[1]).stat().st_size > 1000
+    assert not (fine / "plots").exists()
+
+
+def test_postprocess_plain_run_and_gauges(tmp_path, capsys):
+    run = tmp_path / "run"
+    assert main(["run", str(CASES / "dam_break.yaml"), "--out", str(run), "--quiet", *TINY]) == 0
+    capsys.readouterr()
+    assert main(["postprocess", str(run), "--out", str(tmp_path / "figs")]) == 0
+    assert capsys.readouterr().out.split() == [str(tmp_path / "figs" / "diagnostics.png")]
+    with h5py.File(run / "run.h5", "a") as f:  # gauges as a wave case records them
+        t = np.linspace(0.0, 0.01, 11)
+        f["gauges/g1/time"], f["gauges/g1/eta"] = t, 0.01 * np.sin(600 * t)
+        f["gauges/p1/time"], f["gauges/p1/p"] = t, 1000.0 + t
+    assert main(["postprocess", str(run)]) == 0
+    assert str(run / "plots" / "gauges.png") in capsys.readouterr().out.split()
+
+
+def test_postprocess_bad_input_exits_2(tmp_path, capsys):
+    assert main(["postprocess", str(tmp_path / "missing")]) == 2
+    assert main(["postprocess", str(tmp_path), "--filter", "-1"]) == 2
+    assert main(["postprocess", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "not a directory" in err and "--filter" in err and "no run.h5" in err
+
+
+def test_export_reproduces_the_vtu_files(tmp_path, capsys):
+    ref = tmp_path / "ref"
+    assert main(["run", str(CASES / "dam_break.yaml"), "--out", str(ref), "--quiet", *TINY]) == 0
+    late = tmp_path / "late"
+    late.mkdir()
+    shutil.copy(ref / "run.h5", late / "run.h5")
+    (late / "vtu").mkdir()
+    (late / "vtu" / "fluid_00099.vtu").write_text("stale")  # left over from a longer run
+    capsys.readouterr()
+    assert main(["export", str(late), "--vtu"]) == 0
+    assert capsys.readouterr().out.split() == [str(late / "fluid.pvd"), str(late / "walls.pvd")]
+    names = sorted(p.name for p in (ref / "vtu").iterdir())
+    assert sorted(p.name for p in (late / "vtu").iterdir()) == names and len(names) == 6
+    for name in names:
+        a, b = meshio.read(ref / "vtu" / name), meshio.read(late / "vtu" / name)
+        assert np.array_equal(a.points, b.points)
+        for key in ("pressure", "density", "velocity"):
+            assert np.array_equal(a.point_data[key], b.point_data[key])
+    for pvd in ("fluid.pvd", "walls.pvd"):
+        assert (late / pvd).read_text() == (ref / pvd).read_text()
+    assert main(["export", str(late)]) == 2
