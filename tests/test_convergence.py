@@ -56,6 +56,25 @@ def test_richardson_recovers_order_and_limit(h):
     assert math.isnan(p) and q_ext == 1.05
 
 
+def test_biesel_height_is_exact_on_a_linear_wave():
+    from sph_floating.components.waves import wave_target
+
+    case = validate_case(_base(
+        tank={"length": 4.0, "height": 0.5}, fluid={"blocks": [{"x": [0.1, 4.0], "z": [0.0, 0.3]}]},
+        wavemaker={"kind": "piston", "x": 0.1, "wave_height": 0.04, "period": 1.0, "ramp_periods": 1.0},
+        gauges={"every": 0.01, "probes": {"g1": {"x": 0.7}, "g2": {"x": 1.0}, "p": {"kind": "pressure", "x": 1.0, "z": 0.1}}},
+        reference={"metric": "biesel_wave_height"}))
+    metrics.check(case)
+    target = wave_target(case.wavemaker, 0.3, 9.81)
+    t = np.arange(0.0, 6.0, 0.01)
+    records = {n: (t, 0.02 * np.cos(target.omega * t - target.k * case.gauges.probes[n].x)) for n in ("g1", "g2")}
+    res = metrics.biesel_wave_height_error(case, records)
+    assert res.error < 1e-12 and res.value == pytest.approx(0.04)
+    short = {n: (t[:200], eta[:200]) for n, (t, eta) in records.items()}  # before the waves arrive
+    res = metrics.biesel_wave_height_error(case, short)
+    assert math.isnan(res.error) and "g1, g2" in res.note
+
+
 def test_observed_orders():
     dx = np.array([0.04, 0.02, 0.01])
     orders = metrics.observed_orders(dx, 3.0 * dx**1.5)
@@ -131,5 +150,5 @@ def test_convergence_rejects_what_it_cannot_measure(tmp_path, capsys):
     assert main([*args, "--dx", "0.02", "0.01", "--set", "reference.metric=archimedes_draft"]) == 2
     assert main([*args, "--dx", "0.02", "0.01", "--set", "reference.metric=richardson"]) == 2
     err = capsys.readouterr().err
-    assert "at least two" in err and "biesel_wave_height" in err and "exactly one body" in err and "quantity" in err
+    assert "at least two" in err and "needs a wavemaker" in err and "exactly one body" in err and "quantity" in err
     assert not out.exists()

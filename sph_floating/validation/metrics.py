@@ -217,8 +217,8 @@ def check(case: Case) -> None:
             raise CaseError("reference.params: the Zhao & Faltinsen coefficient is stored for a deadrise of 30 deg "
                             f"only; give params.coefficient (F / rho V^3 t) for {body.shape.deadrise_deg} deg")
     elif ref.metric == "biesel_wave_height":
-        raise CaseError("reference.metric: biesel_wave_height is not available yet: it needs a wavemaker and wave "
-                        "gauges in the case format (not in this version)")
+        if case.wavemaker is None or not _elevation_gauges(case):
+            raise CaseError("reference.metric: biesel_wave_height needs a wavemaker and at least one elevation gauge")
     elif ref.metric == "richardson":
         parse_quantity(ref.quantity, case)
 
@@ -227,7 +227,7 @@ def evaluate(case: Case, run_dir: Path) -> MetricResult:
     """The case's metric on one run (richardson: the quantity; its error needs all the runs)."""
     check(case)
     ref, run_dir = case.reference, Path(run_dir)
-    rho0, g, dx = case.fluid.density, case.fluid.gravity, case.numerics.dx
+    rho0, g = case.fluid.density, case.fluid.gravity
     if ref.metric == "richardson":
         q = parse_quantity(ref.quantity, case)
         return MetricResult(math.nan, "relative", quantity_value(q, run_dir, ref.params.get("filter")))
@@ -237,6 +237,8 @@ def evaluate(case: Case, run_dir: Path) -> MetricResult:
             return MetricResult(hydrostatic_pressure_error(x[:, 1], p, rho0, g, _depth(case)), "relative L2")
         if ref.metric == "martin_moyce_front":
             return _martin_moyce(case, f)
+        if ref.metric == "biesel_wave_height":
+            return biesel_wave_height_error(case, {n: (f[f"gauges/{n}/time"][:], f[f"gauges/{n}/eta"][:]) for n in _elevation_gauges(case)})
         name, body = _single_body(case, ref.metric)
         s = {k: f[f"bodies/{name}/{k}"][:] for k in ("time", "position", "force")}
     if ref.metric == "archimedes_draft":
@@ -292,3 +294,47 @@ def _wedge(case: Case, body, s: dict) -> MetricResult:
     target = ref.params.get("coefficient", ZHAO_FALTINSEN_30DEG)
     note = f"{n} samples fitted" if n else "the wetted half-width never reached 10 dx: run longer"
     return MetricResult(float(abs(coef / target - 1)), "relative", coef, note)
+
+
+def _elevation_gauges(case: Case) -> list[str]:
+    return [n for n, g in (case.gauges.probes.items() if case.gauges else ()) if g.kind == "elevation"]
+
+
+def wave_window(x_gauge: float, x_paddle: float, x_reflect: float, t_start: float, ramp: float, period: float,
+                group_speed: float) -> tuple[float, float]:
+    """Times at a gauge between the full-height incident wave (front at the group speed, after the
+    ramp, plus one period) and the return of the reflection from x_reflect."""
+    t_from = t_start + ramp + (x_gauge - x_paddle) / group_speed + period
+    t_to = t_start + (2 * x_reflect - x_paddle - x_gauge) / group_speed
+    return t_from, t_to
+
+
+def biesel_wave_height_error(case: Case, records: dict[str, tuple[np.ndarray, np.ndarray]]) -> MetricResult:
+    """RMS over the elevation gauges of H / H_Biesel - 1, H = 2 |first harmonic| over each gauge's
+    window (params t_from, t_to override it for every gauge)."""
+    from ..components.waves import wave_target
+    from .waves import harmonic
+
+    wm, params = case.wavemaker, case.reference.params
+    depth = max(b.z[1] for b in case.fluid.blocks)
+    target = wave_target(wm, depth, case.fluid.gravity)
+    kh = target.k * depth
+    group_speed = 0.5 * target.omega / target.k * (1 + 2 * kh / math.sinh(2 * kh))
+    # reflections start where the beach starts, or at the far wall
+    x_reflect = case.beach.x_start if case.beach is not None else case.tank.length
+    rel, heights, skipped = [], [], []
+    for name, (t, eta) in records.items():
+        t_from, t_to = wave_window(case.gauges.probes[name].x, wm.x, x_reflect, wm.t_delay,
+                                   wm.ramp_periods * target.period, target.period, group_speed)
+        t_from, t_to = params.get("t_from", t_from), min(params.get("t_to", t_to), t[-1])
+        if t_to - t_from < target.period:
+            skipped.append(name)
+            continue
+        heights.append(2 * abs(harmonic(t, eta, target.omega, (t_from, t_to))))
+        rel.append(heights[-1] / target.height - 1)
+    note = f"target H = {target.height:.4g} m"
+    if skipped:
+        note += f"; gauges without a full period of clean incident waves: {', '.join(skipped)}"
+    if not rel:
+        return MetricResult(math.nan, "relative RMS", None, note + " (run longer)")
+    return MetricResult(float(np.sqrt(np.mean(np.square(rel)))), "relative RMS", float(np.mean(heights)), note)
