@@ -107,11 +107,11 @@ def test_body_metrics_on_tiny_runs(tmp_path):
     execute(box, tmp_path / "box", quiet=True, progress=False)
     res = metrics.evaluate(box, tmp_path / "box")
     assert math.isfinite(res.error) and res.unit == "dx"
-    height = 0.2 * math.tan(math.radians(30))
+    height = 0.3 * math.tan(math.radians(30))  # the fit window (half-width >= 10 dx) ends before the chine
     wedge = validate_case(_base(
         tank={"length": 1.0, "height": 0.8}, numerics={"dx": 0.02},
         fluid={"gravity": 0.0, "sound_speed": 30.0, "blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.4]}]},
-        bodies={"wedge": {"shape": {"kind": "wedge", "deadrise_deg": 30.0, "breadth": 0.4}, "mass": 10.0,
+        bodies={"wedge": {"shape": {"kind": "wedge", "deadrise_deg": 30.0, "breadth": 0.6}, "mass": 10.0,
                           "position": [0.5, 0.4 + 2 * height / 3], "motion": "prescribed",
                           "prescribed": {"velocity": [0.0, -1.0]}}},
         time={"t_end": 0.09, "output_every": 0.03}, reference={"metric": "wedge_force_zhao_faltinsen"}))

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 from ..case.loading import CaseError, load_case
 from ..validation import metrics
@@ -90,8 +91,13 @@ def _richardson(rows: list[dict], quantity: str) -> str:
     if math.isfinite(p) and p > 0:
         return (f"richardson: {quantity} extrapolated from the three finest runs to {q_ext:.6g}, "
                 f"observed order p = {p:.2f}; errors relative to that")
-    return (f"richardson: {quantity} does not converge monotonically over the three finest runs "
-            f"(or fewer than three ran); errors relative to the finest run, {q_ext:.6g}")
+    if len(ok) < 3:
+        why = f"only {len(ok)} runs completed"
+    elif math.isnan(p):
+        why = "it oscillates over the three finest runs (no observed order)"
+    else:
+        why = f"the differences grow with refinement over the three finest runs (observed order p = {p:.2f})"
+    return f"richardson: {quantity}: {why}; errors relative to the finest run, {q_ext:.6g}"
 
 
 def _fmt(v, digits=4) -> str:
@@ -147,7 +153,10 @@ def write_plot(study: Study, path: Path) -> Path:
         y = np.array([r["error"] for r in ok])
         ax.loglog(x, y, "o-", color="C0", label=study.metric)
         for xi, yi, r in zip(x, y, ok):
-            ax.annotate(f"dx={r['dx']:g}", (xi, yi), textcoords="offset points", xytext=(4, 4), fontsize=7)
+            right = xi == x.max()  # keep the rightmost label inside the axes
+            ax.annotate(f"dx={r['dx']:g}", (xi, yi), textcoords="offset points", xytext=(-4 if right else 4, 4),
+                        ha="right" if right else "left", fontsize=7)
+        ax.margins(0.1)
     if len(ok) >= 2:  # slope guides through the coarsest point
         d = np.array([r["dx"] for r in ok])
         for order, style in ((1, ":"), (2, "--")):
@@ -155,8 +164,23 @@ def write_plot(study: Study, path: Path) -> Path:
                          label=f"order {order}")
         ax_dx.legend(fontsize=8)
     ax_t.legend(fontsize=8)
+    for ax in (ax_t, ax_dx):
+        _log_ticks(ax)
     ax_t.set_title("error against wall time")
     ax_dx.set_title("error against resolution")
     fig.suptitle(f"convergence of {study.case} ({study.metric})", fontsize=11)
     fig.savefig(path, dpi=120)
     return path
+
+
+def _log_ticks(ax) -> None:
+    """Plain-number labels at 1..9, 1-2-5 or 1 x 10^n, by the span of each axis: a study spans
+    about a decade, where matplotlib's default labels only 10^n or overlaps its minor labels."""
+    for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
+        if lo <= 0 or hi <= lo:
+            continue
+        span = math.log10(hi / lo)
+        subs = tuple(range(1, 10)) if span < 1.0 else (1.0, 2.0, 5.0) if span < 2.5 else (1.0,)
+        axis.set_major_locator(LogLocator(base=10, subs=subs))
+        axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+        axis.set_minor_formatter(NullFormatter())

@@ -78,8 +78,8 @@ def richardson(dx, q) -> tuple[float, float, np.ndarray]:
     """Richardson extrapolation q_ext of the three finest runs and their observed order
     p = ln(|q3 - q2| / |q2 - q1|) / ln r (1 finest, r the refinement ratio; solved numerically
     when the ratios differ). Returns (q_ext, p, relative errors of every run against q_ext).
-    Without a monotone triple (fewer than 3 runs, oscillating or diverging) the reference is the
-    finest run and p is NaN."""
+    Without a converging triple the reference is the finest run: p is NaN with fewer than 3 runs
+    or oscillating differences, and p <= 0 when the differences grow with refinement."""
     dx, q = np.asarray(dx, float), np.asarray(q, float)
     order = np.argsort(dx)
     h, v = dx[order], q[order]
