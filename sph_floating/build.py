@@ -153,9 +153,13 @@ def build_scene(case: Case) -> Scene:
         solids.append(beach_solid)
     if solids:
         keep = np.ones(len(xf), bool)
-        for solid in solids:
-            keep &= ~solid.contains(xf)
-            keep &= distance_to_solid_surface(xf, solid) > 0.5 * dx * (1 - 1e-6)
+        for k, solid in enumerate(solids):
+            clear = ~solid.contains(xf) & (distance_to_solid_surface(xf, solid) > 0.5 * dx * (1 - 1e-6))
+            if k < len(bodies) and (~clear & keep).any():
+                warnings.append(f"bodies.{bodies[k].name}: overlaps the water at release; {int((~clear & keep).sum())} "
+                                "fluid particles were removed (the water level does not rise, the body starts "
+                                "out of balance)")
+            keep &= clear
         xf, surface_z = xf[keep], surface_z[keep]
     n_fluid = len(xf)
     if n_fluid == 0:

@@ -35,8 +35,13 @@ def _parser() -> argparse.ArgumentParser:
                         help="override a case field before validation, e.g. --set numerics.dx=0.01 (repeatable)")
         sp.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
 
-    r = sub.add_parser("run", help="run a case")
-    case_args(r)
+    r = sub.add_parser("run", help="run a case, or continue one with --resume RUN_DIR")
+    r.add_argument("case", nargs="?", help="case file (YAML); not with --resume")
+    r.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
+                   help="override a case field before validation, e.g. --set numerics.dx=0.01 (repeatable)")
+    r.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
+    r.add_argument("--resume", type=Path, metavar="RUN_DIR",
+                   help="continue RUN_DIR from its checkpoint (its case.resolved.yaml; --set time.t_end=... extends it)")
     r.add_argument("--out", type=Path, help="run directory (default runs/<case>-<timestamp>)")
     r.add_argument("--quiet", action="store_true", help="no progress display, only the final line")
     r.add_argument("--threads", type=int, help="numba threads (default: all cores)")
@@ -123,6 +128,14 @@ def _dispatch(args) -> int:
 
     from .case.loading import load_case
 
+    if args.command == "run" and args.resume is not None:
+        if args.case is not None or args.out is not None:
+            raise UsageError("--resume RUN_DIR takes neither a case file nor --out: the run directory has both")
+        if not (args.resume / "checkpoint.h5").exists():
+            raise UsageError(f"--resume {args.resume}: no checkpoint.h5 there (is it a run directory?)")
+        args.case, args.out = args.resume / "case.resolved.yaml", args.resume
+    elif args.command == "run" and args.case is None:
+        raise UsageError("run: give a case file, or --resume RUN_DIR")
     case = load_case(args.case, args.set)
     if args.command == "validate":
         from .report import validate_report
@@ -140,7 +153,7 @@ def _dispatch(args) -> int:
         from .run import execute
 
         scene = build_scene(case)  # geometry errors surface before a run directory exists
-        summary = execute(case, args.out, quiet=args.quiet, scene=scene)
+        summary = execute(case, args.out, quiet=args.quiet, scene=scene, resume=args.resume is not None)
         print(f"{summary['status']}: {summary['exit_reason']}; t = {summary['final_time']:.6g} s, "
               f"{summary['steps']} steps, {summary['wall_time_s']:.1f} s wall, "
               f"{summary['particle_steps_per_s']:.3g} particle-steps/s -> {summary['run_dir']}")

@@ -17,7 +17,8 @@ from .simulation import InstabilityError
 DENSITY_WARN, DENSITY_FATAL = 0.03, 0.2
 DT_COLLAPSE = 1e-3  # fatal when dt falls below this fraction of the first step's dt
 ACCEL_JUMP = 100.0  # warn when a body's acceleration jumps by this factor over its running scale
-ENERGY_GROWTH = 0.05
+ENERGY_GROWTH = 0.05  # warn: of max(kinetic energy, fluid weight x dx)
+ENERGY_FATAL = 0.5  # stop: of the initial potential energy above the tank bottom
 
 
 class Diagnostics:
@@ -35,16 +36,19 @@ class Diagnostics:
         self.closed = not driven
         self.energy0 = None
         self.energy_scale = 0.0
+        self.potential0 = 1.0
+        self.energy_drift = None  # (E - E0) / (initial potential energy above the bottom), closed tanks
         self.body_solids = None
 
     def state(self) -> dict:
         return {"warned": self.warned, "dt_first": self.dt_first, "energy0": self.energy0,
-                "energy_scale": self.energy_scale,
+                "energy_scale": self.energy_scale, "potential0": self.potential0,
                 "accel_scale": None if self.accel_scale is None else self.accel_scale.tolist()}
 
     def restore(self, state: dict) -> None:
         self.warned, self.dt_first = dict(state["warned"]), state["dt_first"]
         self.energy0, self.energy_scale = state["energy0"], state["energy_scale"]
+        self.potential0 = state["potential0"]
         self.accel_scale = None if state["accel_scale"] is None else np.array(state["accel_scale"])
 
     def warn(self, key: str, message: str) -> None:
@@ -78,9 +82,11 @@ class Diagnostics:
                       "or raise tank.height if the splash is real", out)
         dev = sys.max_density_deviation()
         if dev > DENSITY_FATAL:
-            rho = sys.rho[:nf] / self.scene.rho0 - 1
-            self.fail(f"density deviates {dev:.1%} from rho0 {at}: the flow is no longer weakly compressible; "
-                      "raise fluid.sound_speed", np.abs(rho) > DENSITY_FATAL)
+            # one particle squeezed in a slam is noise; a crowd of them is a compressible flow
+            far = np.abs(sys.rho[:nf] / self.scene.rho0 - 1) > DENSITY_FATAL
+            if far.sum() > max(10, 1e-3 * nf):
+                self.fail(f"density deviates more than {DENSITY_FATAL:.0%} from rho0 in {far.sum()} fluid particles "
+                          f"{at}: the flow is no longer weakly compressible; raise fluid.sound_speed", far)
         if dev > DENSITY_WARN:
             self.warn("density", f"density deviation {dev:.1%} exceeds {DENSITY_WARN:.0%} {at}; raise fluid.sound_speed")
         dt = sim.dt_control.last
@@ -109,6 +115,25 @@ class Diagnostics:
                       "under-resolved: refine numerics.dx or name numerics.density_diffusion")
         self.accel_scale = np.maximum(0.99 * self.accel_scale + 0.01 * acc, g)
         self._fluid_in_bodies(sim, at)
+        self._bodies_in_tank(sim, at)
+
+    def _bodies_in_tank(self, sim, at: str) -> None:
+        """No solid contact is modelled: a body that reaches a tank wall is carried by a squeezed
+        film of fluid only; one that passes into the wall stops the run."""
+        L = self.scene.case.tank.length
+        dx = self.scene.dx
+        x = sim.system.x
+        for body in sim.bodies.bodies:
+            bx = x[body.start:body.stop]
+            # body particles sit dx/2 inside the body's surface
+            depth = max(-bx[:, 1].min(), -bx[:, 0].min(), bx[:, 0].max() - L) + 0.5 * dx
+            if depth > 0.0:
+                self.warn(f"wall-{body.name}", f"body '{body.name}' touches the tank wall {at}; no solid contact "
+                          "is modelled, only the fluid film between them carries the load")
+            if depth > 2.0 * dx:
+                self.fail(f"body '{body.name}' went {depth:.3g} m into the tank wall {at}: sph_floating models no "
+                          "solid contact; a body this heavy rests on the bottom, which is outside its scope "
+                          "(lower its density, or fix it with motion: fixed)")
 
     def _fluid_in_bodies(self, sim, at: str) -> None:
         from .build import _world_solid
@@ -135,7 +160,13 @@ class Diagnostics:
         if self.energy0 is None:
             self.energy0 = e
             self.energy_scale = max(float(sys.m[:nf].sum()) * g * self.scene.dx, 1e-30)
+            self.potential0 = max(g * float(np.dot(sys.m[:nf], sys.x[:nf, 1])), 1e-30)
+        self.energy_drift = (e - self.energy0) / self.potential0
         self.energy_scale = max(self.energy_scale, sys.kinetic_energy())
+        if self.energy_drift > ENERGY_FATAL:
+            self.fail(f"mechanical energy grew by {self.energy_drift:.0%} of the initial potential energy in a closed, "
+                      f"unforced tank {at}. Likely cause: pressure noise growing without density diffusion (a stiff "
+                      "fluid, a fine resolution); name numerics.density_diffusion: 0.1 or lower fluid.sound_speed")
         if e - self.energy0 > ENERGY_GROWTH * self.energy_scale and math.isfinite(e):
             self.warn("energy", f"mechanical energy grew by {e - self.energy0:.3g} J/m in a closed, unforced tank "
-                      f"{at}: a sign of instability; lower numerics.cfl or raise fluid.sound_speed")
+                      f"{at}: a sign of instability; name numerics.density_diffusion: 0.1 or lower numerics.cfl")

@@ -10,7 +10,9 @@ import math
 
 import numpy as np
 
-from .kernels.fluid import rk_stage
+from .kernels.fluid import rk_stage, rk_stage_serial
+
+PARALLEL_MIN = 20_000  # elements below which a serial loop beats a parallel launch
 
 
 class SSPRK3:
@@ -36,7 +38,8 @@ class SSPRK3:
     def _stage(self, a: float, b: float, dt: float) -> None:
         # positions are updated before velocities: each rate must still be the stage's input
         for y0, y, dydt in zip(self.saved, self.system.state, self.system.rates):
-            rk_stage(y.reshape(-1), y0.reshape(-1), dydt.reshape(-1), a, b, dt)
+            stage = rk_stage if y.size >= PARALLEL_MIN else rk_stage_serial
+            stage(y.reshape(-1), y0.reshape(-1), dydt.reshape(-1), a, b, dt)
 
 
 class TimeStepControl:

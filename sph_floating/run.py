@@ -299,6 +299,7 @@ def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progre
             "particle_steps_per_s": scene.n_particles * sim.step / max(sim.loop_wall, 1e-9),
             "warnings": list(scene.warnings) + (["Mach number exceeded 0.1"] if series.mach_warned else [])
             + diagnostics.warnings,
+            "energy_drift": diagnostics.energy_drift,
             "resumed": resume,
             "run_dir": str(run_dir),
         }

@@ -79,6 +79,15 @@ class FluidSystem:
                                 self.p, self.nf, self.scene.h, *self.gravity, *self.grid.args, out, wsum)
         return out, wsum
 
+    def pressure_terms(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """p0, R and the kernel sum at points: the pressure there is p0 - a . R for a wall
+        point accelerating at a (kernels.fluid.extrapolation_terms)."""
+        n = len(points)
+        p0, r, wsum = np.zeros(n), np.zeros((n, 2)), np.zeros(n)
+        fk.extrapolation_terms(np.ascontiguousarray(points), self.x, self.rho, self.p, self.nf, self.scene.h,
+                               *self.gravity, *self.grid.args, p0, r, wsum)
+        return p0, r, wsum
+
     # --- diagnostics -------------------------------------------------------------------------
     def max_speed(self) -> float:
         return fk.max_norm(self.v)

@@ -34,19 +34,43 @@ class BodyCoupling:
             system.wall_acc[sl] = acc
 
     def after_fluid(self, t: float, system) -> None:
-        points, accs, counts = [], [], []
-        for k, body in enumerate(self.bodies):
-            pos, _, acc = body.kinematics(body.surf_mid, self.q[k], self.qdot[k], self.qddot[k])
-            points.append(pos)
-            accs.append(acc)
-            counts.append(len(pos))
-        p, _ = system.interpolate_pressure(np.concatenate(points), np.concatenate(accs))
+        """Loads and accelerations, with the body's own acceleration implicit.
+
+        The surface pressure is p_s = p0_s - a_s . R_s (kernels.fluid.extrapolation_terms), and
+        a_s = J_s u - w^2 r_s is linear in u = (ax, az, alpha). So the generalised fluid load is
+        Q = Q0 + K u, and  (M - K) u = Q0 + M g  is solved for the free DOFs. The -K part is the
+        fluid mass that the extrapolation attaches to the wall; taking it from the previous
+        evaluation instead is the explicit coupling that blows up light bodies."""
+        points = [body.surface_world(self.q[k]) for k, body in enumerate(self.bodies)]
+        p0, rvec, _ = system.pressure_terms(np.concatenate([pos for pos, _ in points]))
         start = 0
         for k, body in enumerate(self.bodies):
-            ps = p[start:start + counts[k]]
-            start += counts[k]
-            self.surface_pressure[k] = ps
-            force, moment = body.loads(ps, self.q[k])
-            self.force[k] = force
-            self.moment[k] = moment
-            self.qddot[k] = body.acceleration(force, moment, self.gravity)
+            pos, normal = points[k]
+            n_pts = len(pos)
+            sl = slice(start, start + n_pts)
+            start += n_pts
+            r = pos - self.q[k, :2]
+            length = body.surf_length
+            w = self.qdot[k, 2]
+            lever = r[:, 0] * normal[:, 1] - r[:, 1] * normal[:, 0]
+            gen = np.column_stack([normal, lever]) * length[:, None]  # point force -> (Fx, Fz, M), per unit p
+            rs = rvec[sl]
+            # Q0: pressure without the body's acceleration, plus the known centripetal part
+            centripetal = -w * w * r
+            q0 = -(gen * (p0[sl] - (centripetal * rs).sum(1))[:, None]).sum(0)
+            # K u: a_s . R_s with a_s = J_s u, J_s^T R_s = (R_x, R_z, -r_z R_x + r_x R_z)
+            jr = np.column_stack([rs[:, 0], rs[:, 1], -r[:, 1] * rs[:, 0] + r[:, 0] * rs[:, 1]])
+            kmat = gen.T @ jr
+            mass = np.array([body.props.mass, body.props.mass, body.props.inertia])
+            rhs = q0 + mass * np.array([0.0, -self.gravity, 0.0])
+            u = np.zeros(3)
+            free = body.dof_mask > 0
+            if free.any():
+                a = np.diag(mass) - kmat
+                u[free] = np.linalg.solve(a[np.ix_(free, free)], rhs[free])
+            load = q0 + kmat @ u
+            self.qddot[k] = u
+            self.force[k] = load[:2]
+            self.moment[k] = load[2]
+            a_s = u[:2] + u[2] * np.column_stack([-r[:, 1], r[:, 0]]) + centripetal
+            self.surface_pressure[k] = p0[sl] - (a_s * rs).sum(1)

@@ -182,6 +182,13 @@ def rk_stage(out, y0, dydt, a, b, dt):
         out[k] = a * y0[k] + b * (out[k] + dt * dydt[k])
 
 
+@njit(cache=True)
+def rk_stage_serial(out, y0, dydt, a, b, dt):
+    """rk_stage for small arrays (body states), where a parallel launch costs more than the work."""
+    for k in range(out.shape[0]):
+        out[k] = a * y0[k] + b * (out[k] + dt * dydt[k])
+
+
 @njit(parallel=True, cache=True)
 def max_norm(vec):
     """max_i |vec_i| over rows of an (n, 2) array."""
@@ -216,3 +223,48 @@ def count_nonfinite(a):
         if not np.isfinite(a[k]):
             n += 1
     return n
+
+
+@njit(parallel=True, cache=True)
+def extrapolation_terms(tx, x, rho, p, nf, h, gx, gz,
+                        origin_x, origin_z, cell_size, ncx, ncz, cell_start, sorted_index,
+                        out_p0, out_r, out_wsum):
+    """The two parts of the wall pressure at target points, split so that a body's acceleration
+    can be treated implicitly:  p_t = p0_t - a_t . R_t  with
+        p0_t = [sum_f p_f W_tf + g . sum_f rho_f (x_t - x_f) W_tf] / sum_f W_tf
+        R_t  = sum_f rho_f (x_t - x_f) W_tf / sum_f W_tf."""
+    r2max = 4.0 * h * h
+    for t in prange(tx.shape[0]):
+        px = tx[t, 0]
+        pz = tx[t, 1]
+        cx, cz = _cell_of(px, pz, origin_x, origin_z, cell_size, ncx, ncz)
+        wsum = 0.0
+        pw = 0.0
+        rwx = 0.0
+        rwz = 0.0
+        for gzc in range(max(cz - 1, 0), min(cz + 2, ncz)):
+            for gxc in range(max(cx - 1, 0), min(cx + 2, ncx)):
+                c = gzc * ncx + gxc
+                for k in range(cell_start[c], cell_start[c + 1]):
+                    j = sorted_index[k]
+                    if j >= nf:
+                        continue
+                    dx = px - x[j, 0]
+                    dz = pz - x[j, 1]
+                    r2 = dx * dx + dz * dz
+                    if r2 >= r2max:
+                        continue
+                    w = kernel_w(np.sqrt(r2), h)
+                    wsum += w
+                    pw += p[j] * w
+                    rwx += rho[j] * dx * w
+                    rwz += rho[j] * dz * w
+        out_wsum[t] = wsum
+        if wsum > 0.0:
+            out_r[t, 0] = rwx / wsum
+            out_r[t, 1] = rwz / wsum
+            out_p0[t] = (pw + gx * rwx + gz * rwz) / wsum
+        else:
+            out_r[t, 0] = 0.0
+            out_r[t, 1] = 0.0
+            out_p0[t] = 0.0
