@@ -2,8 +2,9 @@
 """Largest stable acoustic CFL number of the SSP-RK3 stepper on the dam break and the still tank.
 
     python scripts/cfl_scan.py [--cfl 0.5 0.75 1.0 1.25 1.5 1.75]
-A run counts as stable when it completes with no diagnostic stop, its density stays within 3 %
-and (still tank) its largest speed stays below 5 % of sqrt(g H).
+A run counts as stable when it completes with no diagnostic stop, does not gain mechanical energy
+(drift < 1 % of the initial potential energy), keeps its density within 10 % and (still tank)
+its largest speed below 5 % of sqrt(g H).
 """
 
 import argparse
@@ -23,7 +24,7 @@ RUNS = {
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--cfl", nargs="+", type=float, default=[0.5, 0.75, 1.0, 1.25, 1.5])
+    ap.add_argument("--cfl", nargs="+", type=float, default=[0.5, 1.0, 1.5, 2.0, 2.5, 3.0])
     args = ap.parse_args()
     print("| scene | cfl | outcome | max Mach | max dev rho | energy drift | steps | wall [s] |")
     print("|---|---|---|---|---|---|---|---|")
@@ -32,7 +33,8 @@ def main():
             for cfl in args.cfl:
                 case = load_case(ROOT / "cases" / case_file, sets + [f"numerics.cfl={cfl}", "output.vtu=false"])
                 s = execute(case, Path(tmp) / f"{case_file}-{cfl}", quiet=True, progress=False)
-                ok = s["status"] == "completed" and s["max_density_deviation"] < 0.03
+                ok = (s["status"] == "completed" and s["max_density_deviation"] < 0.10
+                      and (s["energy_drift"] is None or s["energy_drift"] < 0.01))
                 if "still" in name:
                     ok = ok and s["max_mach"] * s["sound_speed"] < 0.05 * math.sqrt(9.81 * 0.3)
                 drift = "-" if s["energy_drift"] is None else f"{s['energy_drift']:+.1e}"

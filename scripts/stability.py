@@ -46,7 +46,7 @@ def main():
     print("| case | expected | outcome | as expected | max Mach | max dev rho | energy drift | min dt [s] | wall [s] |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name, expected, s in rows:
-        outcome = s["status"] if s["status"] != "unstable" else "stopped: " + s["exit_reason"].split(".")[0]
+        outcome = s["status"] if s["status"] != "unstable" else "stopped: " + s["exit_reason"].split(". ")[0][:70]
         if s["warnings"] and s["status"] == "completed":
             outcome += " (warned: " + "; ".join(w.split(":")[0] if len(w) > 60 else w for w in s["warnings"])[:80] + ")"
         drift = "-" if s["energy_drift"] is None else f"{s['energy_drift']:+.2e}"

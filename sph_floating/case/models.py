@@ -61,7 +61,7 @@ class Numerics(Model):
     dx: float = Field(gt=0.0, le=10.0, allow_inf_nan=False, description="Initial particle spacing [m].")
     h_over_dx: float = Field(1.3, ge=1.0, le=2.5, description="Smoothing length h / dx (kernel support 2h).")
     cfl: float = Field(
-        0.5, gt=0.0, le=1.5,
+        0.5, gt=0.0, le=3.0,
         description="Acoustic CFL number: dt <= cfl * h / (c0 + |v|max). The default keeps a margin "
         "below the largest stable value measured for SSP-RK3 (see README).",
     )
