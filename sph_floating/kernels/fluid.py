@@ -33,6 +33,35 @@ def tait_density(p, rho0, b, rho):
         rho[i] = rho0 * max(1.0 + p[i] / b, 1e-7) ** (1.0 / 7.0)
 
 
+@njit(inline="always", cache=True)
+def _fluid_sums(px, pz, x, rho, p, nf, h, origin_x, origin_z, cell_size, ncx, ncz, cell_start, sorted_index):
+    """Kernel sums over the fluid around a point: sum W, sum p W, sum rho (x_t - x_f) W."""
+    r2max = 4.0 * h * h
+    cx, cz = _cell_of(px, pz, origin_x, origin_z, cell_size, ncx, ncz)
+    wsum = 0.0
+    pw = 0.0
+    rwx = 0.0
+    rwz = 0.0
+    for gzc in range(max(cz - 1, 0), min(cz + 2, ncz)):
+        for gxc in range(max(cx - 1, 0), min(cx + 2, ncx)):
+            c = gzc * ncx + gxc
+            for k in range(cell_start[c], cell_start[c + 1]):
+                j = sorted_index[k]
+                if j >= nf:
+                    continue
+                dx = px - x[j, 0]
+                dz = pz - x[j, 1]
+                r2 = dx * dx + dz * dz
+                if r2 >= r2max:
+                    continue
+                w = kernel_w(np.sqrt(r2), h)
+                wsum += w
+                pw += p[j] * w
+                rwx += rho[j] * dx * w
+                rwz += rho[j] * dz * w
+    return wsum, pw, rwx, rwz
+
+
 @njit(parallel=True, cache=True)
 def extrapolate_pressure(tx, ta, x, rho, p, nf, h, gx, gz,
                          origin_x, origin_z, cell_size, ncx, ncz, cell_start, sorted_index,
@@ -41,32 +70,9 @@ def extrapolate_pressure(tx, ta, x, rho, p, nf, h, gx, gz,
     (Adami, Hu & Adams 2012):
         p_t = [sum_f p_f W_tf + (g - a_t) . sum_f rho_f (x_t - x_f) W_tf] / sum_f W_tf
     The (g - a_t) term carries hydrostatics and the wall's acceleration. No fluid neighbour: 0."""
-    r2max = 4.0 * h * h
     for t in prange(tx.shape[0]):
-        px = tx[t, 0]
-        pz = tx[t, 1]
-        cx, cz = _cell_of(px, pz, origin_x, origin_z, cell_size, ncx, ncz)
-        wsum = 0.0
-        pw = 0.0
-        rwx = 0.0
-        rwz = 0.0
-        for gzc in range(max(cz - 1, 0), min(cz + 2, ncz)):
-            for gxc in range(max(cx - 1, 0), min(cx + 2, ncx)):
-                c = gzc * ncx + gxc
-                for k in range(cell_start[c], cell_start[c + 1]):
-                    j = sorted_index[k]
-                    if j >= nf:
-                        continue
-                    dx = px - x[j, 0]
-                    dz = pz - x[j, 1]
-                    r2 = dx * dx + dz * dz
-                    if r2 >= r2max:
-                        continue
-                    w = kernel_w(np.sqrt(r2), h)
-                    wsum += w
-                    pw += p[j] * w
-                    rwx += rho[j] * dx * w
-                    rwz += rho[j] * dz * w
+        wsum, pw, rwx, rwz = _fluid_sums(tx[t, 0], tx[t, 1], x, rho, p, nf, h, origin_x, origin_z,
+                                         cell_size, ncx, ncz, cell_start, sorted_index)
         out_wsum[t] = wsum
         if wsum > 0.0:
             out_p[t] = (pw + (gx - ta[t, 0]) * rwx + (gz - ta[t, 1]) * rwz) / wsum
@@ -233,32 +239,9 @@ def extrapolation_terms(tx, x, rho, p, nf, h, gx, gz,
     can be treated implicitly:  p_t = p0_t - a_t . R_t  with
         p0_t = [sum_f p_f W_tf + g . sum_f rho_f (x_t - x_f) W_tf] / sum_f W_tf
         R_t  = sum_f rho_f (x_t - x_f) W_tf / sum_f W_tf."""
-    r2max = 4.0 * h * h
     for t in prange(tx.shape[0]):
-        px = tx[t, 0]
-        pz = tx[t, 1]
-        cx, cz = _cell_of(px, pz, origin_x, origin_z, cell_size, ncx, ncz)
-        wsum = 0.0
-        pw = 0.0
-        rwx = 0.0
-        rwz = 0.0
-        for gzc in range(max(cz - 1, 0), min(cz + 2, ncz)):
-            for gxc in range(max(cx - 1, 0), min(cx + 2, ncx)):
-                c = gzc * ncx + gxc
-                for k in range(cell_start[c], cell_start[c + 1]):
-                    j = sorted_index[k]
-                    if j >= nf:
-                        continue
-                    dx = px - x[j, 0]
-                    dz = pz - x[j, 1]
-                    r2 = dx * dx + dz * dz
-                    if r2 >= r2max:
-                        continue
-                    w = kernel_w(np.sqrt(r2), h)
-                    wsum += w
-                    pw += p[j] * w
-                    rwx += rho[j] * dx * w
-                    rwz += rho[j] * dz * w
+        wsum, pw, rwx, rwz = _fluid_sums(tx[t, 0], tx[t, 1], x, rho, p, nf, h, origin_x, origin_z,
+                                         cell_size, ncx, ncz, cell_start, sorted_index)
         out_wsum[t] = wsum
         if wsum > 0.0:
             out_r[t, 0] = rwx / wsum
