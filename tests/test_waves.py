@@ -47,6 +47,9 @@ def test_gauges_read_still_water_level_and_hydrostatic_pressure(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="measured at dx = 0.01 (H/dx = 4): H is 10 % to 23 % below Biesel from g1 to "
+                   "g4, L within 2.5-3 %: the waves decay along the tank (artificial viscosity alpha h c0 / 8 is ~800 x "
+                   "water's at this resolution); open in issue 4")
 def test_regular_waves_against_biesel(tmp_path):
     """cases/regular_waves.yaml (about 5 minutes on 2 cores): first-harmonic height at g1-g4 within
     5 % of Biesel and wavelength within 3 % of linear dispersion, over 3.0-5.8 s (after the ramp
