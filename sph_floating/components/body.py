@@ -138,21 +138,6 @@ class RigidBody:
         rot = rotation(q[2])
         return self.surf_mid @ rot.T + q[:2], self.surf_normal @ rot.T
 
-    def loads(self, p_surface: np.ndarray, q) -> tuple[np.ndarray, float]:
-        """Fluid force and moment about the CG from surface pressures (trapezoidal rule)."""
-        rot = rotation(q[2])
-        normal = self.surf_normal @ rot.T
-        r = self.surf_mid @ rot.T
-        f = -(p_surface * self.surf_length)[:, None] * normal
-        force = f.sum(0)
-        moment = float((r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]).sum())
-        return force, moment
-
-    def acceleration(self, force, moment, gravity: float) -> np.ndarray:
-        """(ax, az, alpha) of the free DOFs; locked, fixed and prescribed DOFs do not accelerate."""
-        a = np.array([force[0] / self.props.mass, force[1] / self.props.mass - gravity, moment / self.props.inertia])
-        return a * self.dof_mask
-
     def hydrostatic_draft(self, rho_fluid: float) -> float | None:
         """Archimedes draft of an upright box or wedge at its initial angle 0 (None otherwise)."""
         shape = self.spec.shape

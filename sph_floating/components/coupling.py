@@ -1,8 +1,8 @@
 """All rigid bodies of a scene as one component of the coupled system.
 
 State: q = (X, Z, theta) and qdot = (U, W, omega) per body, integrated with the fluid.
-The walls' acceleration used by the boundary pressure is the body's acceleration from the
-previous evaluation (explicit coupling).
+The body's boundary particles carry its acceleration from the previous evaluation (what the
+fluid sees); the body's own load treats that acceleration implicitly (after_fluid).
 """
 
 from __future__ import annotations
@@ -23,7 +23,6 @@ class BodyCoupling:
         self.moment = np.zeros(n)
         self.state = [self.q, self.qdot]
         self.rates = [self.qdot, self.qddot]
-        self.surface_pressure = [np.zeros(len(b.surf_mid)) for b in bodies]
 
     def place(self, t: float, system) -> None:
         for k, body in enumerate(self.bodies):
@@ -72,5 +71,3 @@ class BodyCoupling:
             self.qddot[k] = u
             self.force[k] = load[:2]
             self.moment[k] = load[2]
-            a_s = u[:2] + u[2] * np.column_stack([-r[:, 1], r[:, 0]]) + centripetal
-            self.surface_pressure[k] = p0[sl] - (a_s * rs).sum(1)
