@@ -61,6 +61,8 @@ class Scene:
         if self.case.numerics.density_diffusion:
             num = self.case.numerics
             parts.append(f"delta-SPH ({num.density_diffusion_form}, delta = {num.density_diffusion})")
+        if self.case.numerics.tension == "clipped":
+            parts.append("tension clipped")
         if self.wavemaker is not None:
             parts.append("piston wavemaker")
         if self.case.beach is not None:

@@ -35,6 +35,7 @@ class FluidSystem:
         num = s.case.numerics
         self.alpha = num.viscosity_alpha
         self.kernel = KERNELS[num.kernel]
+        self.clip_tension = num.tension == "clipped"
         delta = num.density_diffusion
         if delta:
             # the density gradient G that the diffusion leaves alone: hydrostatic, rho0 g / c0^2,
@@ -60,6 +61,9 @@ class FluidSystem:
         for comp in self.components:
             comp.place(t, self)
         self.grid.update(self.x)
+        if self.clip_tension:
+            # a projection of the state (each RK stage is evaluated here before it is used)
+            np.maximum(self.rho[:nf], s.rho0, out=self.rho[:nf])
         fk.tait_pressure(self.rho[:nf], s.rho0, s.b, self.p[:nf])
         if s.n_particles > nf:
             fk.extrapolate_pressure(self.x[nf:], self.wall_acc[nf:], self.x, self.rho, self.p, nf, s.h, self.kernel,

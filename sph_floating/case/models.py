@@ -63,8 +63,8 @@ class Numerics(Model):
     kernel: Literal["cubic_spline", "wendland_c2"] = Field(
         "cubic_spline",
         description="Smoothing kernel: 'cubic_spline' (the paper's) or 'wendland_c2' (Wendland 1995), "
-        "which at h = 2 dx damps gravity waves about 8 x less but let breaking waves drive water into "
-        "a sloping beach (README, 'Waves').",
+        "which at h = 2 dx damps gravity waves about 8 x less (README, 'Waves'); where waves break on "
+        "a wall, name tension: clipped with it.",
     )
     cfl: float = Field(
         0.5, gt=0.0, le=3.0,
@@ -84,6 +84,14 @@ class Numerics(Model):
         "hydrostatic density difference removed as in Fourtakas et al. 2019) or 'renormalised' "
         "(Antuono et al. 2010: renormalised density gradients, consistent at the free surface; "
         "less damping of waves, one more pass over the neighbours). Unused without density_diffusion.",
+    )
+    tension: Literal["allowed", "clipped"] = Field(
+        "allowed",
+        description="'allowed': the Tait equation of state gives the fluid tension where its density "
+        "falls below rho0 (the paper's model). 'clipped': fluid density is floored at rho0, so the gauge "
+        "pressure is never negative: spray and thin sheets that the continuity equation stretches "
+        "below rho0 stay at atmospheric pressure instead of carrying a spurious tension, which leaves "
+        "them no repulsion from a wall they land on.",
     )
     wall_layers: int | None = Field(None, ge=1, le=10, description="Layers of boundary particles; default covers the kernel support 2h.")
 
