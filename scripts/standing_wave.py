@@ -7,11 +7,11 @@ the start-up excites are orthogonal to it, so they do not shift the fit as they 
 crossings of a single gauge (by up to 3 % here).
 
     python scripts/standing_wave.py [--dx 0.02 0.01] [--h-over-dx 2.0] [--sound-speed 12]
-        [--alpha 0.005] [--delta 0.1] [--diffusion-form renormalised] [--kernel cubic_spline]
+        [--alpha 0.005] [--delta 0.1] [--diffusion-form renormalised] [--kernel wendland_c2]
         [--out runs/standing]
 
 The tank (L = 1.373 m, h = 0.3 m) gives kh = 1.37, the regular-wave case's; numerics as in
-cases/regular_waves.yaml (cubic spline, alpha = 0.005, renormalised delta-SPH 0.1, c0 = 12 m/s)
+cases/regular_waves.yaml (Wendland C2, alpha = 0.005, renormalised delta-SPH 0.1, c0 = 12 m/s)
 unless the options say otherwise.
 """
 
@@ -57,7 +57,7 @@ def fitted_period(t: np.ndarray, q: np.ndarray, guess: float) -> tuple[float, fl
 
 def standing_wave_period(dx: float, h_over_dx: float, out: str, sound_speed: float = 12.0,
                          diffusion_form: str = "renormalised", alpha: float = 0.005,
-                         delta: float | None = 0.1, kernel: str = "cubic_spline") -> tuple[float, float, float, float]:
+                         delta: float | None = 0.1, kernel: str = "wendland_c2") -> tuple[float, float, float, float]:
     """(linear period, SPH period, decay of the mode's amplitude per period, largest |eta| at the
     antinode / a) of one run."""
     k = 2 * math.pi / LENGTH
@@ -93,7 +93,7 @@ def main() -> None:
                     help="numerics.density_diffusion_form")
     ap.add_argument("--alpha", type=float, default=0.005, help="numerics.viscosity_alpha")
     ap.add_argument("--delta", type=float, default=0.1, help="numerics.density_diffusion (0: none)")
-    ap.add_argument("--kernel", choices=["cubic_spline", "wendland_c2"], default="cubic_spline", help="numerics.kernel")
+    ap.add_argument("--kernel", choices=["cubic_spline", "wendland_c2"], default="wendland_c2", help="numerics.kernel")
     ap.add_argument("--out", default="runs/standing")
     args = ap.parse_args()
     print("| kernel | dx [m] | h/dx | c0 [m/s] | alpha | delta-SPH | linear T [s] | SPH T [s] | error | decay per period | max abs(eta) / a |")

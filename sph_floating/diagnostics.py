@@ -39,11 +39,24 @@ class Diagnostics:
         self.potential0 = 1.0
         self.energy_drift = None  # (E - E0) / (initial potential energy above the bottom), closed tanks
         self.fluid_in_bodies: dict[str, dict] = {}  # per body: checks that found fluid inside, deepest
+        self.beach = None
+        self.fluid_in_beach = None  # the same tally for the beach, in scenes that have one
+        if scene.case.beach is not None:
+            from .build import beach_polygon
+
+            self.beach = beach_polygon(scene.case)
+            # the faces the water sees: the slope and the flat top, not the edges on the tank's walls
+            poly = self.beach.pieces[0]
+            ends = np.roll(poly, -1, axis=0)
+            on_tank = ((poly[:, 1] == 0.0) & (ends[:, 1] == 0.0)) | ((poly[:, 0] == scene.case.tank.length)
+                                                                    & (ends[:, 0] == scene.case.tank.length))
+            self.beach_faces = (poly[~on_tank], ends[~on_tank])
+            self.fluid_in_beach = _tally()
 
     def state(self) -> dict:
         return {"warned": self.warned, "dt_first": self.dt_first, "energy0": self.energy0,
                 "energy_scale": self.energy_scale, "potential0": self.potential0,
-                "fluid_in_bodies": self.fluid_in_bodies,
+                "fluid_in_bodies": self.fluid_in_bodies, "fluid_in_beach": self.fluid_in_beach,
                 "accel_scale": None if self.accel_scale is None else self.accel_scale.tolist()}
 
     def restore(self, state: dict) -> None:
@@ -51,6 +64,8 @@ class Diagnostics:
         self.energy0, self.energy_scale = state["energy0"], state["energy_scale"]
         self.potential0 = state["potential0"]
         self.fluid_in_bodies = {k: dict(v) for k, v in state.get("fluid_in_bodies", {}).items()}
+        if self.beach is not None and state.get("fluid_in_beach"):
+            self.fluid_in_beach = dict(state["fluid_in_beach"])
         self.accel_scale = None if state["accel_scale"] is None else np.array(state["accel_scale"])
 
     def warn(self, key: str, message: str) -> None:
@@ -101,6 +116,8 @@ class Diagnostics:
                       "numerics.dx or release the body clear of the water")
         if sim.bodies is not None:
             self._bodies(sim, at)
+        if self.beach is not None:
+            self._fluid_in_beach(sim, at)
         if self.closed:
             self._energy(sim, at)
 
@@ -156,12 +173,27 @@ class Diagnostics:
             pts = x[inside]
             nearest = np.argmin(((pts[:, None, :] - mid[None, :, :]) ** 2).sum(-1), axis=1)
             depth = float(np.max(((mid[nearest] - pts) * normal[nearest]).sum(1))) / dx
-            seen = self.fluid_in_bodies.setdefault(body.name, {"checks_with_fluid_inside": 0, "max_depth_over_dx": 0.0})
-            seen["checks_with_fluid_inside"] += 1
-            seen["max_depth_over_dx"] = max(seen["max_depth_over_dx"], depth)
+            _count(self.fluid_in_bodies.setdefault(body.name, _tally()), depth)
             self.warn(f"inside-{body.name}", f"{n} fluid particles are inside body '{body.name}' {at}, the deepest "
                       f"{depth:.2f} dx below its surface: the body wall leaks; refine numerics.dx or lower "
                       "numerics.cfl (summary.json: fluid_in_bodies, over the whole run)")
+
+    def _fluid_in_beach(self, sim, at: str) -> None:
+        """Fluid centres inside the beach and how deep below its sloping surface (its first layer of
+        boundary particles is at dx / 2)."""
+        from .geometry import distance_to_segments
+
+        x = sim.system.x[: sim.system.nf]
+        inside = self.beach.contains(x)
+        n = int(inside.sum())
+        if not n:
+            return
+        self.flagged |= inside
+        depth = float(distance_to_segments(x[inside], *self.beach_faces).max()) / self.scene.dx
+        _count(self.fluid_in_beach, depth)
+        self.warn("inside-beach", f"{n} fluid particles are inside the beach {at}, the deepest {depth:.2f} dx below "
+                  "its surface: water is pressed into it where the waves break; refine numerics.dx or name "
+                  "numerics.tension: clipped (summary.json: fluid_in_beach, over the whole run)")
 
     def _energy(self, sim, at: str) -> None:
         sys = sim.system
@@ -186,3 +218,12 @@ class Diagnostics:
         if e - self.energy0 > ENERGY_GROWTH * self.energy_scale and math.isfinite(e):
             self.warn("energy", f"mechanical energy grew by {e - self.energy0:.3g} J/m in a closed, unforced tank "
                       f"{at}: a sign of instability; name numerics.density_diffusion: 0.1 or lower numerics.cfl")
+
+
+def _tally() -> dict:
+    return {"checks_with_fluid_inside": 0, "max_depth_over_dx": 0.0}
+
+
+def _count(tally: dict, depth: float) -> None:
+    tally["checks_with_fluid_inside"] += 1
+    tally["max_depth_over_dx"] = max(tally["max_depth_over_dx"], depth)

@@ -116,7 +116,7 @@ def surface_elements(solid: Solid, dx: float, faces_fluid=None) -> SurfaceElemen
     return SurfaceElements(mids[keep], normals[keep], lengths[keep])
 
 
-def _distance_to_segments(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def distance_to_segments(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Distance from each point to the nearest of the segments a_k -> b_k (chunked)."""
     out = np.full(len(pts), np.inf)
     ab = b - a
@@ -172,7 +172,7 @@ def boundary_layers(solid: Solid, dx: float, n_layers: int, faces_fluid=None) ->
             cand.append(p + s[:, None] * t - depth * normal)
     cand = np.concatenate(cand)
     cand = cand[solid.contains(cand)]
-    dist = _distance_to_segments(cand, seg_a, seg_b)
+    dist = distance_to_segments(cand, seg_a, seg_b)
     keep = (dist > 0.3 * dx) & (dist < (n_layers + 0.2) * dx)
     cand, dist = cand[keep], dist[keep]
     # shallowest first, so the rows next to the surface win where rows of two edges overlap
@@ -198,7 +198,7 @@ def distance_to_solid_surface(pts: np.ndarray, solid: Solid) -> np.ndarray:
     for poly in solid.pieces:
         a.append(poly)
         b.append(np.roll(poly, -1, axis=0))
-    return _distance_to_segments(pts, np.concatenate(a), np.concatenate(b))
+    return distance_to_segments(pts, np.concatenate(a), np.concatenate(b))
 
 
 def rotation(theta: float) -> np.ndarray:

@@ -304,6 +304,8 @@ def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progre
             "resumed": resume,
             "run_dir": str(run_dir),
         }
+        if diagnostics.fluid_in_beach is not None:
+            summary["fluid_in_beach"] = diagnostics.fluid_in_beach
         if bodies:
             bodies.write_csv(run_dir, record)
         if gauges:

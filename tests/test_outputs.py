@@ -42,6 +42,7 @@ def test_run_directory_contract(tmp_path, capsys):
                 "max_density_deviation"):
         assert key in s
     assert s["status"] == "completed" and s["final_time"] == 0.004
+    assert "fluid_in_beach" not in s  # no beach, no beach check
     mesh = meshio.read(out / "vtu" / "fluid_00002.vtu")
     assert {"pressure", "density", "velocity"} <= set(mesh.point_data)
     assert len(mesh.points) == nf

@@ -1,5 +1,6 @@
 """Wavemaker, gauges and regular waves against linear theory."""
 
+import json
 import math
 
 import h5py
@@ -46,6 +47,31 @@ def test_gauges_read_still_water_level_and_hydrostatic_pressure(tmp_path):
     assert (tmp_path / "run" / "gauges.csv").read_text().startswith("time [s],e [m],p [Pa]")
 
 
+def test_fluid_inside_the_beach_is_found_at_its_depth():
+    """A fluid particle moved 0.4 dx below the beach's slope is found inside, at that depth below
+    the sloping surface, and flagged; the build leaves the beach clear of fluid."""
+    import logging
+
+    from sph_floating.build import build_scene
+    from sph_floating.diagnostics import Diagnostics
+    from sph_floating.simulation import Simulation
+
+    data = {"name": "b", "tank": {"length": 1.0, "height": 0.5},
+            "fluid": {"blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.2]}]}, "numerics": {"dx": 0.02},
+            "beach": {"x_start": 0.5, "slope": 0.25}, "time": {"t_end": 0.02, "output_every": 0.01}}
+    scene = build_scene(validate_case(data))
+    sim = Simulation(scene)
+    diagnostics = Diagnostics(scene, logging.getLogger("test"))
+    diagnostics._fluid_in_beach(sim, "at t = 0")
+    assert diagnostics.fluid_in_beach == {"checks_with_fluid_inside": 0, "max_depth_over_dx": 0.0}
+    normal = np.array([-0.25, 1.0]) / math.hypot(0.25, 1.0)  # out of the slope z = 0.25 (x - 0.5)
+    sim.system.x[0] = np.array([0.8, 0.075]) - 0.4 * scene.dx * normal
+    diagnostics._fluid_in_beach(sim, "at t = 0")
+    assert diagnostics.fluid_in_beach["checks_with_fluid_inside"] == 1
+    assert diagnostics.fluid_in_beach["max_depth_over_dx"] == pytest.approx(0.4, abs=1e-9)
+    assert diagnostics.flagged[0] and "0.40 dx below its surface" in diagnostics.warnings[0]
+
+
 def _regular_wave_run(tmp_path, overrides=()):
     c = load_case(CASES / "regular_waves.yaml", list(overrides))
     summary = execute(c, tmp_path / "run", quiet=True, progress=False)
@@ -56,14 +82,17 @@ def _regular_wave_run(tmp_path, overrides=()):
 def test_regular_waves_coarse_guard(tmp_path):
     """cases/regular_waves.yaml at dx = 0.02 (H/dx = 2) to t = 5 s (about a minute on 2 cores).
 
-    A guard, not the validation (that is the slow test below): at this resolution the scheme's
-    measured errors are H -3 % to -10 % from g1 to g4 and L +5 % (README, "Waves"), so the
-    bounds here catch a broken paddle, transfer function or gauge (errors of tens of per cent),
-    and the first harmonic at the paddle's frequency must carry nearly all the signal."""
+    A guard, not the validation (that is the slow test below): at this resolution the measured
+    errors are H +0.5 % to +4.6 % at g1-g4 and L +1.9 % (README, "Waves"); bounds of twice that
+    catch a broken paddle, transfer function, gauge or kernel (the cubic spline's over-damping,
+    -3 % to -8 % here, stays inside them), and the first harmonic at the paddle's frequency must
+    carry nearly all the signal."""
     run = _regular_wave_run(tmp_path, ["numerics.dx=0.02", "time.t_end=5.0"])
     report, target, _ = run_wave_report(run, (3.0, 5.0))
-    assert np.all(np.abs(report["height_error"]) < 0.2), report["height_error"]
-    assert abs(report["wavelength_error"]) < 0.1, report["wavelength_error"]
+    assert np.all(np.abs(report["height_error"]) < 0.1), report["height_error"]
+    assert abs(report["wavelength_error"]) < 0.05, report["wavelength_error"]
+    summary = json.loads((run / "summary.json").read_text())
+    assert "fluid_in_beach" in summary  # the beach is checked (the waves break on it after 6 s)
     with h5py.File(run / "run.h5") as f:
         t, eta = f["gauges/g1/time"][:], f["gauges/g1/eta"][:]
     window = (t >= 3.0) & (t <= 5.0)
@@ -73,17 +102,17 @@ def test_regular_waves_coarse_guard(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured (README, Waves): at the default dx = 0.01 the heights at g1-g4 are "
-                   "5-12 % below linear theory for the paddle's motion and the wavelength 4-5 % long over 3-5 s; "
-                   "refining to dx = 0.005 did not close the gap; open in issue 4")
 def test_regular_waves_against_linear_theory(tmp_path):
-    """cases/regular_waves.yaml at its default resolution (dx = 0.01, about 12 minutes on 2 cores):
-    first-harmonic height at g1-g4 within 5 % of linear theory for the paddle's own ramped motion
-    (Biesel's height where the start-up transient has passed; at g4 the transient still adds 3 %
-    over 3-5 s) and wavelength within 3 % of linear dispersion over 3-5 s (whole periods of
-    incident waves, before the beach's reflection)."""
+    """cases/regular_waves.yaml at its default resolution (dx = 0.01, to t = 9 s, about 11 minutes
+    on 2 cores): first-harmonic height at g1-g4 within 5 % of Biesel's and of linear theory for
+    the paddle's own ramped motion (the two agree where the start-up transient has passed; at g4
+    the transient still adds 3 % over 3-5 s), wavelength within 3 % of linear dispersion over
+    3-5 s (whole periods of incident waves, before the beach's reflection), and the run reaches
+    its end with the waves breaking on the beach. Measured (README, "Waves"): H -1.7 % to +1.6 %,
+    L +1.6 %."""
     run = _regular_wave_run(tmp_path)
     report, _, _ = run_wave_report(run, (3.0, 5.0), (7.0, 9.0))
+    assert np.all(np.abs(report["height_error"]) < 0.05), report["height_error"]
     assert np.all(np.abs(report["height_error_linear"]) < 0.05), report["height_error_linear"]
     assert abs(report["wavelength_error"]) < 0.03, report["wavelength_error"]
 
