@@ -192,8 +192,9 @@ class Diagnostics:
         depth = float(distance_to_segments(x[inside], *self.beach_faces).max()) / self.scene.dx
         _count(self.fluid_in_beach, depth)
         self.warn("inside-beach", f"{n} fluid particles are inside the beach {at}, the deepest {depth:.2f} dx below "
-                  "its surface: water is pressed into it where the waves break; refine numerics.dx or name "
-                  "numerics.tension: clipped (summary.json: fluid_in_beach, over the whole run)")
+                  "its surface (its first layer of boundary particles is 0.5 dx deep); if that grows, refine "
+                  "numerics.dx or, where waves break on it, name numerics.tension: clipped (summary.json: "
+                  "fluid_in_beach, over the whole run)")
 
     def _energy(self, sim, at: str) -> None:
         sys = sim.system
