@@ -241,6 +241,13 @@ def beach_polygon(case: Case) -> Solid:
     return Solid((np.array(pts, float),))
 
 
+def beach_faces(case: Case) -> tuple[np.ndarray, np.ndarray]:
+    """Starts and ends of the beach's edges that face the water: the slope and, where the tank
+    height cuts it, the flat top (beach_polygon's edges after the bottom and the right wall)."""
+    poly = beach_polygon(case).pieces[0]
+    return poly[2:], np.roll(poly, -1, axis=0)[2:]
+
+
 def _world_solid(body, q) -> Solid:
     from .components.body import body_solid
 

@@ -42,15 +42,10 @@ class Diagnostics:
         self.beach = None
         self.fluid_in_beach = None  # the same tally for the beach, in scenes that have one
         if scene.case.beach is not None:
-            from .build import beach_polygon
+            from .build import beach_faces, beach_polygon
 
             self.beach = beach_polygon(scene.case)
-            # the faces the water sees: the slope and the flat top, not the edges on the tank's walls
-            poly = self.beach.pieces[0]
-            ends = np.roll(poly, -1, axis=0)
-            on_tank = ((poly[:, 1] == 0.0) & (ends[:, 1] == 0.0)) | ((poly[:, 0] == scene.case.tank.length)
-                                                                    & (ends[:, 0] == scene.case.tank.length))
-            self.beach_faces = (poly[~on_tank], ends[~on_tank])
+            self.beach_faces = beach_faces(scene.case)
             self.fluid_in_beach = _tally()
 
     def state(self) -> dict:
