@@ -20,3 +20,17 @@ def run_case(path_or_case, tmp_path, overrides=(), **kw):
     run_dir = tmp_path / "run"
     summary = execute(case, run_dir, quiet=True, progress=False, **kw)
     return summary, run_dir
+
+
+def small_tank(**sections) -> dict:
+    """Case data for a 2 m x 0.6 m tank with 0.3 m of water at dx = 0.02 (sections replace whole)."""
+    base = {
+        "name": "t",
+        "tank": {"length": 2.0, "height": 0.6},
+        "fluid": {"sound_speed": 15.0, "blocks": [{"x": [0.0, 2.0], "z": [0.0, 0.3]}]},
+        "numerics": {"dx": 0.02},
+        "time": {"t_end": 1.0, "output_every": 0.5},
+        "output": {"vtu": False},
+    }
+    base.update(sections)
+    return base

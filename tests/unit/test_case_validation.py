@@ -7,7 +7,7 @@ import pytest
 from sph_floating.case.loading import load_case
 from sph_floating.cli import main
 
-from .conftest import CASES
+from ..conftest import CASES
 
 CASE_FILES = sorted(CASES.glob("*.yaml"))
 

@@ -8,7 +8,7 @@ the depth profile averaged per row must match hydrostatics to within 3 %.
 import h5py
 import numpy as np
 
-from .conftest import CASES, run_case
+from ..conftest import CASES, run_case
 
 
 def test_hydrostatic_tank(tmp_path):

@@ -10,7 +10,7 @@ import numpy as np
 
 from sph_floating.cli import main
 
-from .conftest import CASES
+from ..conftest import CASES
 
 SHORT = ["--set", "time.t_end=0.004", "--set", "time.output_every=0.002", "--set", "numerics.dx=0.01"]
 

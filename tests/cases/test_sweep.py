@@ -8,9 +8,9 @@ import sys
 import pytest
 
 from sph_floating.cli import main
-from sph_floating.postprocess.sweep import flatten, run_sweep
+from sph_floating.postprocess.sweep import run_sweep
 
-from .conftest import CASES, ROOT
+from ..conftest import CASES, ROOT
 
 BASE = "{time.t_end: 0.004, time.output_every: 0.002, numerics.dx: 0.02, output.vtu: false}"
 
@@ -64,11 +64,6 @@ def test_sweep_spec_errors_exit_2_before_running(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "exactly one of grid" in err and "gird" in err and "sweep point 1" in err and "not found" in err
     assert not (tmp_path / "out").exists()
-
-
-def test_flatten_summary_for_csv():
-    assert flatten({"a": 1, "d": {"cfl": 3, "force": 4}, "w": ["x", "y"]}) == {
-        "a": 1, "d.cfl": 3, "d.force": 4, "w": "x; y"}
 
 
 def test_sweep_on_a_local_dask_cluster(tmp_path):

@@ -6,7 +6,7 @@ import pytest
 
 from sph_floating.validation.stability import SUITE
 
-from .conftest import ROOT
+from ..conftest import ROOT
 
 spec = importlib.util.spec_from_file_location("stability", ROOT / "scripts" / "stability.py")
 stability = importlib.util.module_from_spec(spec)

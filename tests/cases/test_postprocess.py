@@ -1,4 +1,4 @@
-"""`sphfloat postprocess` figures, the --compare format and `sphfloat export --vtu`."""
+"""`sphfloat postprocess` figures and `sphfloat export --vtu` on short runs."""
 
 import shutil
 
@@ -8,11 +8,10 @@ import numpy as np
 import pytest
 
 from sph_floating.case.loading import validate_case
-from sph_floating.cli import UsageError, main
-from sph_floating.postprocess.compare import read_compare
-from sph_floating.run import BODY_FIELDS, BODY_UNITS, execute
+from sph_floating.cli import main
+from sph_floating.run import execute
 
-from .conftest import CASES
+from ..conftest import CASES
 
 TINY = ["--set", "numerics.dx=0.02", "--set", "time.t_end=0.01", "--set", "time.output_every=0.005"]
 
@@ -32,26 +31,6 @@ def _box_run(path, dx):
 def box_runs(tmp_path_factory):
     root = tmp_path_factory.mktemp("box")
     return _box_run(root / "coarse", 0.025), _box_run(root / "fine", 0.02)
-
-
-def test_compare_format(tmp_path):
-    f = tmp_path / "ref.csv"
-    f.write_text("# Xu et al. (1998), digitised\ntime [s],az [m/s2],alpha:box,eta:g1\n"
-                 "0.0,1.0,,0.0\n0.1,2.0,3.0,\n\n0.2,nan,4.0,0.5\n")
-    cmp = read_compare(f)
-    cols = {(c.quantity, c.target): c for c in cmp.columns}
-    assert set(cols) == {("az", None), ("alpha", "box"), ("eta", "g1")}
-    assert cols[("az", None)].values.tolist() == [1.0, 2.0]  # missing cells dropped
-    assert cols[("alpha", "box")].time.tolist() == [0.1, 0.2]
-    assert cmp.find("alpha", "box") and not cmp.find("alpha", "other") and cmp.find("az", "any")
-    # a run's own body CSV is a compare file
-    f.write_text(",".join(f"{n} [{u}]" for n, u in zip(BODY_FIELDS, BODY_UNITS)) + "\n" + ",".join(["0"] * 13) + "\n")
-    assert [c.quantity for c in read_compare(f).columns] == list(BODY_FIELDS[1:])
-    for text, msg in (("t,speed\n0,1\n", "unknown quantity 'speed'"), ("t,az\n", "at least one data line"),
-                      ("t,az\n0,x\n", "line 2: 'x' is not a number")):
-        f.write_text(text)
-        with pytest.raises(UsageError, match=msg):
-            read_compare(f)
 
 
 def test_postprocess_body_runs_with_compare_and_filter(box_runs, tmp_path, capsys):

@@ -5,7 +5,7 @@ import numpy as np
 
 from sph_floating.cli import main
 
-from .conftest import CASES
+from ..conftest import CASES
 
 BASE = ["--quiet", "--set", "numerics.dx=0.01", "--set", "time.output_every=0.01", "--set", "output.vtu=false"]
 

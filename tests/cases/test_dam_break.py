@@ -8,7 +8,7 @@ import numpy as np
 
 from sph_floating.validation.references import martin_moyce_error, surge_front
 
-from .conftest import CASES, run_case
+from ..conftest import CASES, run_case
 
 
 def test_surge_front_against_martin_moyce(tmp_path):

@@ -1,0 +1,33 @@
+"""Postprocessing formats without a run: the --compare file and the sweep's flattened summary."""
+
+import pytest
+
+from sph_floating.cli import UsageError
+from sph_floating.postprocess.compare import read_compare
+from sph_floating.postprocess.sweep import flatten
+from sph_floating.run import BODY_FIELDS, BODY_UNITS
+
+
+def test_compare_format(tmp_path):
+    f = tmp_path / "ref.csv"
+    f.write_text("# Xu et al. (1998), digitised\ntime [s],az [m/s2],alpha:box,eta:g1\n"
+                 "0.0,1.0,,0.0\n0.1,2.0,3.0,\n\n0.2,nan,4.0,0.5\n")
+    cmp = read_compare(f)
+    cols = {(c.quantity, c.target): c for c in cmp.columns}
+    assert set(cols) == {("az", None), ("alpha", "box"), ("eta", "g1")}
+    assert cols[("az", None)].values.tolist() == [1.0, 2.0]  # missing cells dropped
+    assert cols[("alpha", "box")].time.tolist() == [0.1, 0.2]
+    assert cmp.find("alpha", "box") and not cmp.find("alpha", "other") and cmp.find("az", "any")
+    # a run's own body CSV is a compare file
+    f.write_text(",".join(f"{n} [{u}]" for n, u in zip(BODY_FIELDS, BODY_UNITS)) + "\n" + ",".join(["0"] * 13) + "\n")
+    assert [c.quantity for c in read_compare(f).columns] == list(BODY_FIELDS[1:])
+    for text, msg in (("t,speed\n0,1\n", "unknown quantity 'speed'"), ("t,az\n", "at least one data line"),
+                      ("t,az\n0,x\n", "line 2: 'x' is not a number")):
+        f.write_text(text)
+        with pytest.raises(UsageError, match=msg):
+            read_compare(f)
+
+
+def test_flatten_summary_for_csv():
+    assert flatten({"a": 1, "d": {"cfl": 3, "force": 4}, "w": ["x", "y"]}) == {
+        "a": 1, "d.cfl": 3, "d.force": 4, "w": "x; y"}

@@ -1,0 +1,54 @@
+"""Wavemaker and beach without running them: the paddle's motion, fluid found inside the beach."""
+
+import math
+
+import numpy as np
+import pytest
+
+from sph_floating.case.loading import load_case, validate_case
+from sph_floating.components.waves import Piston, wave_target
+
+from ..conftest import CASES
+
+
+def test_paddle_motion_is_the_ramped_sine_and_its_derivatives():
+    c = load_case(CASES / "regular_waves.yaml")
+    target = wave_target(c.wavemaker, 0.3, 9.81)
+    piston = Piston(c.wavemaker, target, 0, 0, np.zeros((0, 2)))
+    assert piston.motion(-1.0) == (0.0, 0.0, 0.0)
+    t = np.linspace(0.01, 3.0, 400)
+    x = np.array([piston.motion(s)[0] for s in t])
+    v = np.array([piston.motion(s)[1] for s in t])
+    a = np.array([piston.motion(s)[2] for s in t])
+    # central differences (interior points); the ramp's end is a kink of the acceleration
+    inner = slice(1, -1)
+    smooth = np.abs(t - target.period)[inner] > 2 * (t[1] - t[0])
+    assert np.allclose(np.gradient(x, t)[inner], v[inner], atol=2e-3 * target.amplitude * target.omega)
+    assert np.allclose(np.gradient(v, t)[inner][smooth], a[inner][smooth], atol=2e-3 * target.amplitude * target.omega**2)
+    late = t > target.period  # after the one-period ramp: A sin(omega t)
+    assert np.allclose(x[late], target.amplitude * np.sin(target.omega * t[late]), atol=1e-12)
+
+
+def test_fluid_inside_the_beach_is_found_at_its_depth():
+    """A fluid particle moved 0.4 dx below the beach's slope is found inside, at that depth below
+    the sloping surface, and flagged; the build leaves the beach clear of fluid."""
+    import logging
+
+    from sph_floating.build import build_scene
+    from sph_floating.diagnostics import Diagnostics
+    from sph_floating.simulation import Simulation
+
+    data = {"name": "b", "tank": {"length": 1.0, "height": 0.5},
+            "fluid": {"blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.2]}]}, "numerics": {"dx": 0.02},
+            "beach": {"x_start": 0.5, "slope": 0.25}, "time": {"t_end": 0.02, "output_every": 0.01}}
+    scene = build_scene(validate_case(data))
+    sim = Simulation(scene)
+    diagnostics = Diagnostics(scene, logging.getLogger("test"))
+    diagnostics._fluid_in_beach(sim, "at t = 0")
+    assert diagnostics.fluid_in_beach == {"checks_with_fluid_inside": 0, "max_depth_over_dx": 0.0}
+    normal = np.array([-0.25, 1.0]) / math.hypot(0.25, 1.0)  # out of the slope z = 0.25 (x - 0.5)
+    sim.system.x[0] = np.array([0.8, 0.075]) - 0.4 * scene.dx * normal
+    diagnostics._fluid_in_beach(sim, "at t = 0")
+    assert diagnostics.fluid_in_beach["checks_with_fluid_inside"] == 1
+    assert diagnostics.fluid_in_beach["max_depth_over_dx"] == pytest.approx(0.4, abs=1e-9)
+    assert diagnostics.flagged[0] and "0.40 dx below its surface" in diagnostics.warnings[0]
