@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .case.models import Case
+from .errors import CaseError
 from .geometry import Solid, boundary_layers, distance_to_solid_surface, lattice
 
 FLUID, BOUNDARY = 0, 1
@@ -168,7 +169,8 @@ def build_scene(case: Case) -> Scene:
         xf, surface_z = xf[keep], surface_z[keep]
     n_fluid = len(xf)
     if n_fluid == 0:
-        raise ValueError("fluid.blocks: no fluid particle remains after removing those inside solids")
+        raise CaseError("fluid.blocks: no fluid particle remains after removing those inside solids "
+                        "(the blocks lie wholly inside the bodies or the beach)")
 
     # hydrostatic start: p = rho0 g (z_surface - z), rho from the inverse Tait law, m = rho dx^2
     p_hydro = rho0 * g * np.maximum(surface_z - xf[:, 1], 0.0)
@@ -190,8 +192,8 @@ def build_scene(case: Case) -> Scene:
         wm = case.wavemaker
         target = wave_target(wm, max(b.z[1] for b in case.fluid.blocks), max(g, 1e-9))
         if wm.x - target.amplitude - n_layers * dx < 0.0:
-            raise ValueError(f"wavemaker.x: {wm.x} leaves no room behind the paddle for a stroke of "
-                             f"{target.amplitude:.4g} m and {n_layers} layers of {dx} m; move it right")
+            raise CaseError(f"wavemaker.x: {wm.x} leaves no room behind the paddle for a stroke of "
+                            f"{target.amplitude:.4g} m and {n_layers} layers of {dx} m; move it right")
         paddle = lattice(wm.x - n_layers * dx, wm.x, 0.0, case.tank.height, dx)
         wavemaker = Piston(wm, target, cursor + sum(len(p) for _, p in static),
                            cursor + sum(len(p) for _, p in static) + len(paddle), paddle)

@@ -8,11 +8,12 @@ import threading
 import time
 
 from .build import Scene
+from .errors import RunError
 from .integrator import SSPRK3, TimeStepControl
 from .solver import FluidSystem
 
 
-class InstabilityError(RuntimeError):
+class InstabilityError(RunError):
     """A run went unstable; the message names the likely cause and the fix."""
 
 

@@ -9,13 +9,10 @@ from typing import Any
 import yaml
 from pydantic import ValidationError
 
+from ..errors import CaseError
 from .models import Case
 
 SCHEMA_MODELINE = "# yaml-language-server: $schema=../schema/case.schema.json"
-
-
-class CaseError(Exception):
-    """A bad case file or override: the message names the field path, the value and what is allowed."""
 
 
 class _SafeLoader(yaml.SafeLoader):

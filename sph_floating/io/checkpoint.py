@@ -9,6 +9,8 @@ from pathlib import Path
 
 import h5py
 
+from ..errors import CaseError
+
 NAME = "checkpoint.h5"
 
 
@@ -42,8 +44,8 @@ def read_checkpoint(run_dir: Path, sim, schedules: dict[str, object]) -> dict:
         for key in ("x", "v", "rho", "p", "wall_acc", "acc", "drho"):
             arr = getattr(sys, key)
             if arr.shape != f[key].shape:
-                raise ValueError(f"{path}: the checkpoint does not fit this case ({key} has shape {f[key].shape}, "
-                                 f"the scene {arr.shape}); resume only with overrides of time.t_end")
+                raise CaseError(f"{path}: the checkpoint does not fit this case ({key} has shape {f[key].shape}, "
+                                f"the scene {arr.shape}); resume only with overrides of time.t_end")
             arr[...] = f[key][...]
         if sim.bodies is not None:
             for key in ("q", "qdot", "qddot", "force", "moment"):
