@@ -7,7 +7,9 @@ import sys
 import h5py
 import meshio
 import numpy as np
+import pytest
 
+from sph_floating.case.loading import load_case
 from sph_floating.cli import main
 
 from ..conftest import CASES
@@ -61,15 +63,14 @@ def test_version_and_console_script():
     assert r.returncode == 0 and r.stdout.startswith("sphfloat ")
 
 
-def test_smoke_every_case(tmp_path):
-    for path in sorted(CASES.glob("*.yaml")):
-        out = tmp_path / path.stem
-        assert main(["run", str(path), "--out", str(out), "--quiet", "--set", "output.vtu=false",
-                     "--set", "time.series_every=1", "--set", "time.dt_max=1e-5",
-                     "--set", f"time.t_end={_start(path) + 5e-5}", "--set", "time.output_every=1e-5"]) == 0, path
+CASE_FILES = sorted(CASES.glob("*.yaml"))
 
 
-def _start(path):
-    from sph_floating.case.loading import load_case
-
-    return load_case(path).time.start
+@pytest.mark.parametrize("path", CASE_FILES, ids=[p.stem for p in CASE_FILES])
+def test_smoke_every_case(tmp_path, path):
+    """Five steps of 1e-5 s from each shipped case's own start time."""
+    start = load_case(path).time.start
+    out = tmp_path / path.stem
+    assert main(["run", str(path), "--out", str(out), "--quiet", "--set", "output.vtu=false",
+                 "--set", "time.series_every=1", "--set", "time.dt_max=1e-5",
+                 "--set", f"time.t_end={start + 5e-5}", "--set", "time.output_every=1e-5"]) == 0
