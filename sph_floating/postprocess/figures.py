@@ -15,6 +15,7 @@ from matplotlib.figure import Figure
 
 from ..validation.references import moving_average
 from .compare import BODY_QUANTITIES, CompareData
+from .overlays import Marker, Overlay, PressureProfile, References, run_references
 from .rundata import Run
 
 FILTERED = ("az", "alpha")  # the noisy loads (acoustic pressure noise) that --filter smooths
@@ -33,9 +34,10 @@ BODY_TOPICS = {
     "acceleration": ("vertical and angular acceleration", [
         Panel("az", "acceleration", 1, "vertical acceleration $a_z$ [m/s$^2$]"),
         Panel("alpha", "angular_acceleration", None, r"angular acceleration $\ddot\theta$ [rad/s$^2$]")]),
-    "motion": ("position and angle of the centre of gravity", [
+    "motion": ("position, vertical velocity and angle of the centre of gravity", [
         Panel("x", "position", 0, "x [m]"),
         Panel("z", "position", 1, "z [m]"),
+        Panel("w", "velocity", 1, "vertical velocity w [m/s]"),
         Panel("angle", "angle", None, r"angle $\theta$ [deg]", 180.0 / math.pi)]),
     "loads": ("fluid force and moment (per metre of span, about the centre of gravity)", [
         Panel("fx", "force", 0, "$F_x$ [N/m]"),
@@ -100,6 +102,21 @@ def _plot_compare(ax, compares: list[CompareData], quantity: str, target: str, s
                 ax.plot(col.time, col.values * scale, styles[k % 4], color="k", lw=1.0, label=label)
 
 
+def _plot_overlays(ax, overlays: list[Overlay], scale: float = 1.0):
+    """References from the case (black: runs take the colours)."""
+    for o in overlays:
+        if o.time is None:
+            ax.axhline(o.values * scale, color="k", lw=o.lw, ls=o.style, label=o.label)
+        else:
+            ax.plot(o.time, o.values * scale, color="k", lw=o.lw, ls=o.style, label=o.label)
+
+
+def _mark(ax, markers: list[Marker], first: bool):
+    """Vertical lines at events of the references; labelled on the first panel only."""
+    for k, m in enumerate(markers):
+        ax.axvline(m.time, color="0.45", lw=0.8, ls=(0, (1, 2 + 2 * k)), label=m.label if first else "_")
+
+
 def _finish(fig: Figure, axes: list) -> Figure:
     for ax in axes:
         if ax.get_legend_handles_labels()[0]:
@@ -107,7 +124,9 @@ def _finish(fig: Figure, axes: list) -> Figure:
     return fig
 
 
-def body_figures(runs: list[Run], compares: list[CompareData], window: float | None) -> dict[str, Figure]:
+def body_figures(runs: list[Run], compares: list[CompareData], window: float | None,
+                 refs: References | None = None) -> dict[str, Figure]:
+    refs = refs or References()
     names = list(dict.fromkeys(n for r in runs for n in r.bodies))
     figs = {}
     for name in names:
@@ -117,9 +136,15 @@ def body_figures(runs: list[Run], compares: list[CompareData], window: float | N
             if use_filter:
                 title += "\n" + cutoff_text(use_filter)
             fig, axes = _new_figure(len(panels), f"body '{name}': {title}")
+            overlaid = False
             for ax, panel in zip(axes, panels):
                 _plot_runs(ax, runs_data, panel, use_filter)
                 _plot_compare(ax, compares, panel.quantity, name, panel.scale)
+                overlays = refs.body(name, panel.quantity)
+                _plot_overlays(ax, overlays, panel.scale)
+                if overlays:
+                    _mark(ax, refs.body_markers.get(name, []), not overlaid)
+                    overlaid = True
                 ax.set_ylabel(panel.label)
             figs[f"{name}_{topic}"] = _finish(fig, axes)
     return figs
@@ -137,7 +162,8 @@ def diagnostics_figure(runs: list[Run]) -> Figure | None:
     return _finish(fig, axes)
 
 
-def gauge_figure(runs: list[Run], compares: list[CompareData]) -> Figure | None:
+def gauge_figure(runs: list[Run], compares: list[CompareData], refs: References | None = None) -> Figure | None:
+    refs = refs or References()
     names = list(dict.fromkeys(n for r in runs for n in r.gauges))
     if not names:
         return None
@@ -149,8 +175,25 @@ def gauge_figure(runs: list[Run], compares: list[CompareData]) -> Figure | None:
         panel = Panel(quantity, quantity, None, f"gauge '{name}': " + ("η [m]" if quantity == "eta" else "p [Pa]"))
         _plot_runs(ax, data, panel, None)
         _plot_compare(ax, compares, quantity, name, 1.0)
+        _plot_overlays(ax, refs.gauges.get(name, []))
+        _mark(ax, refs.gauge_markers.get(name, []), True)
         ax.set_ylabel(panel.label)
     return _finish(fig, axes)
+
+
+def pressure_profile_figure(profile: PressureProfile, run: Run) -> Figure:
+    """Each fluid particle's pressure against its height at the last snapshot, with the exact profile."""
+    t = run.snapshot_times[-1] if len(run.snapshot_times) else math.nan
+    fig = Figure(figsize=(6.0, 5.0), layout="constrained")
+    ax = fig.subplots()
+    fig.suptitle(f"fluid pressure against height at t = {t:.4g} s", fontsize=11)
+    ax.plot(profile.p, profile.z, ".", ms=1.5, color="C0", label=run.label)
+    z = np.array([min(0.0, float(profile.z.min())), profile.depth])
+    ax.plot(profile.exact(z), z, color="k", lw=2.0, label=profile.label)
+    ax.set_xlabel("pressure p [Pa]")
+    ax.set_ylabel("height z [m]")
+    ax.grid(True, alpha=0.3)
+    return _finish(fig, [ax])
 
 
 def cavity_figures(runs: list[Run], out_dir: Path) -> tuple[dict[str, Figure], list[Path]]:
@@ -207,10 +250,13 @@ def postprocess(runs: list[Run], out_dir: Path, compares: list[CompareData], win
                 pdf: bool) -> list[Path]:
     out_dir.mkdir(parents=True, exist_ok=True)
     warn_unplotted(compares, runs)
-    figs = body_figures(runs, compares, window)
+    refs = run_references(runs[0])  # the first run's case: overlaid runs usually differ in dx only
+    figs = body_figures(runs, compares, window, refs)
     cavity, csvs = cavity_figures(runs, out_dir)
     figs.update(cavity)
-    for name, fig in (("gauges", gauge_figure(runs, compares)), ("diagnostics", diagnostics_figure(runs))):
+    for name, fig in (("gauges", gauge_figure(runs, compares, refs)), ("diagnostics", diagnostics_figure(runs))):
         if fig is not None:
             figs[name] = fig
+    if refs.pressure_profile is not None:
+        figs["pressure_profile"] = pressure_profile_figure(refs.pressure_profile, runs[0])
     return [p for name, fig in figs.items() for p in save(fig, out_dir, name, pdf)] + csvs
