@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""The stiff and extreme suite (sph_floating/validation/stability.py): run every case and print a
+"""The stiff and extreme suite (sph_floating/studies/stability.py): run every case and print a
 table of outcome, max Mach, max density deviation, energy drift, smallest dt and wall time.
 
     python scripts/stability.py            # CI-length runs (about 5 minutes on 2 cores)
@@ -7,35 +7,8 @@ table of outcome, max Mach, max density deviation, energy drift, smallest dt and
 """
 
 import argparse
-import tempfile
-from pathlib import Path
 
-from sph_floating.case.loading import validate_case
-from sph_floating.run import execute
-from sph_floating.validation.stability import LONG, SUITE
-
-
-def outcome_matches(summary: dict, expected: str) -> bool:
-    kind, _, text = expected.partition(":")
-    if kind == "stable":
-        return summary["status"] == "completed"
-    if kind == "warn":
-        return summary["status"] == "completed" and any(text in w for w in summary["warnings"])
-    return summary["status"] == "unstable" and text in summary["exit_reason"]
-
-
-def run_suite(long: bool = False, only: list[str] | None = None):
-    rows = []
-    with tempfile.TemporaryDirectory() as tmp:
-        for k, (name, (data, expected)) in enumerate(SUITE.items()):
-            if only and name not in only:
-                continue
-            data = dict(data)
-            if long and name in LONG:
-                data["time"] = {**data["time"], "t_end": LONG[name], "output_every": LONG[name] / 4}
-            summary = execute(validate_case(data), Path(tmp) / f"c{k}", quiet=True, progress=False)
-            rows.append((name, expected, summary))
-    return rows
+from sph_floating.studies.stability import outcome_matches, run_suite
 
 
 def main():

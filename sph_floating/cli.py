@@ -1,19 +1,19 @@
 """`sphfloat` command line: run, validate, schema; postprocess, export, convergence, sweep.
 
-Exit codes: 0 success, 1 the run failed (instability), 2 bad command line or case, 130 interrupted.
+Exit codes: 0 success; 1 the run failed (instability) or an output could not be written, and any
+bug (with its traceback); 2 bad command line or case, or a run directory already in use;
+130 interrupted. The error classes are in sph_floating.errors.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+import traceback
 from pathlib import Path
 
 from . import __version__
-
-
-class UsageError(Exception):
-    pass
+from .errors import CaseError, OutputError, SphFloatError, UsageError, describe_os_error
 
 
 class _Parser(argparse.ArgumentParser):
@@ -23,41 +23,52 @@ class _Parser(argparse.ArgumentParser):
         sys.exit(2)
 
 
+def _verbose_flag() -> argparse.ArgumentParser:
+    """`-v` for the top level and every subcommand: `sphfloat -v run X` and `sphfloat run X -v`.
+    SUPPRESS as default, so a subcommand that is not given -v leaves the top level's value alone."""
+    p = argparse.ArgumentParser(add_help=False)
+    p.add_argument("-v", "--verbose", action="store_true", default=argparse.SUPPRESS,
+                   help="show tracebacks on errors")
+    return p
+
+
 def _parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="sphfloat", description="2D SPH of free-surface water with floating rigid bodies.")
+    verbose = _verbose_flag()
+    p = _Parser(prog="sphfloat", description="2D SPH of free-surface water with floating rigid bodies.",
+                parents=[verbose])
     p.add_argument("--version", action="version", version=f"sphfloat {__version__}")
-    p.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    def command(name: str, help: str) -> argparse.ArgumentParser:
+        return sub.add_parser(name, help=help, parents=[verbose])
 
     def case_args(sp):
         sp.add_argument("case", help="case file (YAML)")
         sp.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
                         help="override a case field before validation, e.g. --set numerics.dx=0.01 (repeatable)")
-        sp.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
 
-    r = sub.add_parser("run", help="run a case, or continue one with --resume RUN_DIR")
+    r = command("run", "run a case, or continue one with --resume RUN_DIR")
     r.add_argument("case", nargs="?", help="case file (YAML); not with --resume")
     r.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
                    help="override a case field before validation, e.g. --set numerics.dx=0.01 (repeatable)")
-    r.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
     r.add_argument("--resume", type=Path, metavar="RUN_DIR",
                    help="continue RUN_DIR from its checkpoint (its case.resolved.yaml; --set time.t_end=... extends it)")
-    r.add_argument("--out", type=Path, help="run directory (default runs/<case>-<timestamp>)")
+    r.add_argument("--out", type=Path,
+                   help="run directory (default runs/<case>-<timestamp>); refused if it holds a run already")
     r.add_argument("--quiet", action="store_true", help="no progress display, only the final line")
     r.add_argument("--threads", type=int, help="numba threads (default: all cores)")
 
-    v = sub.add_parser("validate", help="validate a case, build its particles and print a summary")
-    case_args(v)
+    case_args(command("validate", "validate a case, build its particles and print a summary"))
 
-    s = sub.add_parser("schema", help="write the JSON Schema of the case format")
+    s = command("schema", "write the JSON Schema of the case format")
     s.add_argument("-o", "--output", type=Path, help="file to write (default: standard output)")
-    _post_parsers(sub)
+    _post_parsers(command)
     return p
 
 
-def _post_parsers(sub) -> None:
-    """Post-processing and batch commands (sph_floating.postprocess)."""
-    pp = sub.add_parser("postprocess", help="plot body motions and loads, gauges and diagnostics of runs")
+def _post_parsers(command) -> None:
+    """Post-processing (sph_floating.postprocess) and study commands (sph_floating.studies)."""
+    pp = command("postprocess", "plot body motions and loads, gauges and diagnostics of runs")
     pp.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR", help="run directories; several overlay")
     pp.add_argument("--compare", action="append", default=[], type=Path, metavar="FILE.csv",
                     help="reference data to overlay (columns: time, then az, alpha, eta:<gauge>, ...; repeatable)")
@@ -65,46 +76,54 @@ def _post_parsers(sub) -> None:
                     help="low-pass the accelerations with a centred moving average of this width")
     pp.add_argument("--pdf", action="store_true", help="also write PDF figures")
     pp.add_argument("--out", type=Path, help="folder for the figures (default RUN_DIR/plots of the first run)")
-    pp.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
 
-    ex = sub.add_parser("export", help="regenerate outputs of a run from its run.h5")
+    ex = command("export", "regenerate outputs of a run from its run.h5")
     ex.add_argument("run_dir", type=Path, metavar="RUN_DIR")
     ex.add_argument("--vtu", action="store_true", help="VTU snapshots and <group>.pvd (as output.vtu = true writes)")
-    ex.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
 
-    cv = sub.add_parser("convergence", help="run a case at several dx and tabulate its reference error")
+    cv = command("convergence", "run a case at several dx and tabulate its reference error")
     cv.add_argument("case", help="case file (YAML) with a `reference:` section")
     cv.add_argument("--dx", type=float, nargs="+", required=True, metavar="DX", help="particle spacings [m]")
     cv.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
                     help="override a case field of every run (repeatable)")
     cv.add_argument("--out", type=Path, help="study folder (default runs/convergence-<case>-<timestamp>)")
-    cv.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
 
-    sw = sub.add_parser("sweep", help="run a case over a grid of overrides; summaries into sweep.csv")
+    sw = command("sweep", "run a case over a grid of overrides; summaries into sweep.csv")
     sw.add_argument("sweep_file", type=Path, metavar="SWEEP.yaml")
     sw.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler, e.g. tcp://host:8786 (needs dask.distributed)")
     sw.add_argument("--workers", type=int, default=1,
                     help="local processes at once (default 1: each run already uses every numba thread)")
     sw.add_argument("--out", type=Path, help="sweep folder (default: `out` of the sweep file, or runs/sweep-<name>-<timestamp>)")
-    sw.add_argument("-v", "--verbose", action="store_true", help="show tracebacks on errors")
 
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    verbose = getattr(args, "verbose", False)
     try:
         return _dispatch(args)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
-    except Exception as exc:  # noqa: BLE001
-        from .case.loading import CaseError
+    except SphFloatError as exc:
+        if verbose:
+            traceback.print_exc()
+        print(_error_message(args, exc), file=sys.stderr)
+        return exc.exit_code
+    except OSError as exc:  # the system refused a read or write (permissions, full disk): not a bug
+        if verbose:
+            traceback.print_exc()
+        print(f"sphfloat: error: {describe_os_error(exc)}", file=sys.stderr)
+        return 1
+    # any other exception is a bug: Python prints its traceback and exits 1
 
-        if isinstance(exc, (CaseError, UsageError, ValueError)):
-            if args.verbose:
-                raise
-            print(f"sphfloat: error in {getattr(args, 'case', 'arguments')}:\n" + _indent(str(exc)), file=sys.stderr)
-            return 2
-        raise
+
+def _error_message(args, exc: SphFloatError) -> str:
+    text = str(exc)
+    if isinstance(exc, CaseError):
+        where = getattr(args, "case", None) or getattr(args, "sweep_file", None)
+        return f"sphfloat: error in {where or 'the case'}:\n" + _indent(text)
+    first, _, rest = text.partition("\n")
+    return f"sphfloat: error: {first}" + ("\n" + _indent(rest) if rest else "")
 
 
 def _indent(text: str) -> str:
@@ -150,10 +169,15 @@ def _dispatch(args) -> int:
                 raise UsageError(f"--threads: {args.threads} is not between 1 and {numba.config.NUMBA_NUM_THREADS}")
             numba.set_num_threads(args.threads)
         from .build import build_scene
-        from .run import execute
+        from .run import default_run_dir, execute
 
         scene = build_scene(case)  # geometry errors surface before a run directory exists
-        summary = execute(case, args.out, quiet=args.quiet, scene=scene, resume=args.resume is not None)
+        out = args.out if args.out is not None else default_run_dir(case)
+        try:
+            summary = execute(case, out, quiet=args.quiet, scene=scene, resume=args.resume is not None)
+        except OSError as exc:  # a write failed mid-run: a full disk, the directory removed, ...
+            raise OutputError(f"{out}: the run stopped, an output could not be written "
+                              f"({describe_os_error(exc)})") from exc
         print(f"{summary['status']}: {summary['exit_reason']}; t = {summary['final_time']:.6g} s, "
               f"{summary['steps']} steps, {summary['wall_time_s']:.1f} s wall, "
               f"{summary['particle_steps_per_s']:.3g} particle-steps/s -> {summary['run_dir']}")
@@ -183,14 +207,14 @@ def _dispatch_post(args) -> int:
             print(path)
         return 0
     if args.command == "convergence":
-        from .postprocess.convergence import markdown_table, run_study
+        from .studies.convergence import markdown_table, run_study
 
         study = run_study(args.case, args.dx, args.set, args.out)
         print(markdown_table(study))
         for path in study.files:
             print(path)
         return 0
-    from .postprocess.sweep import run_sweep
+    from .studies.sweep import run_sweep
 
     rows, path = run_sweep(args.sweep_file, args.out, args.scheduler, args.workers)
     print(path)

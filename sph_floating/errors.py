@@ -38,3 +38,9 @@ class RunError(SphFloatError):
 
 class OutputError(SphFloatError):
     """The run directory or an output cannot be written (exit 1): permissions, a full disk."""
+
+
+def describe_os_error(exc: OSError) -> str:
+    """One line: the file and the system's reason (h5py's errors carry no errno, only a message)."""
+    reason = exc.strerror or str(exc)
+    return f"{exc.filename}: {reason}" if exc.filename else reason

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cli import UsageError
+from ..errors import UsageError
 
 BODY_QUANTITIES = ("x", "z", "angle", "u", "w", "omega", "ax", "az", "alpha", "fx", "fz", "moment")
 GAUGE_QUANTITIES = ("eta", "p")

@@ -9,7 +9,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from ..cli import UsageError
+from ..errors import UsageError
 
 
 @dataclass

@@ -1,5 +1,5 @@
 """The stiff and extreme suite: cases that must either run stably or be stopped (or warned) by a
-diagnostic with the expected cause. Used by tests/test_stability.py and scripts/stability.py.
+diagnostic with the expected cause, and the runner that checks them (tests, scripts/stability.py).
 
 Each entry: name -> (case dict, expected), expected = "stable", "warn:<text>" (completes with a
 warning containing text) or "stop:<text>" (exit 1, the message contains text). `long` scales
@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import copy
 import math
+import tempfile
+from pathlib import Path
 
 TANK = {"length": 1.0, "height": 0.6}
 WATER = {"sound_speed": "auto", "blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.3]}]}
@@ -57,3 +59,32 @@ SUITE = {
 
 # cases the script runs much longer (many wave periods), for drift figures
 LONG = {"steep waves (92 % of breaking)": 16.0, "light body (50 kg/m3)": 5.0}
+
+
+def outcome_matches(summary: dict, expected: str) -> bool:
+    """Whether a run's summary shows the outcome an entry of SUITE expects."""
+    kind, _, text = expected.partition(":")
+    if kind == "stable":
+        return summary["status"] == "completed"
+    if kind == "warn":
+        return summary["status"] == "completed" and any(text in w for w in summary["warnings"])
+    return summary["status"] == "unstable" and text in summary["exit_reason"]
+
+
+def run_suite(long: bool = False, only: list[str] | None = None) -> list[tuple[str, str, dict]]:
+    """Run the entries of SUITE (all, or those named in `only`) in a temporary folder;
+    returns (name, expected, summary) per run."""
+    from ..case.loading import validate_case
+    from ..run import execute
+
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for k, (name, (data, expected)) in enumerate(SUITE.items()):
+            if only and name not in only:
+                continue
+            data = dict(data)
+            if long and name in LONG:
+                data["time"] = {**data["time"], "t_end": LONG[name], "output_every": LONG[name] / 4}
+            summary = execute(validate_case(data), Path(tmp) / f"c{k}", quiet=True, progress=False)
+            rows.append((name, expected, summary))
+    return rows

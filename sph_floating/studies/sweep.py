@@ -24,8 +24,8 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from ..case.loading import CaseError, apply_overrides, format_validation_error, load_case_data, validate_case
-from ..cli import UsageError
+from ..case.loading import apply_overrides, format_validation_error, load_case_data, validate_case
+from ..errors import CaseError, SphFloatError, UsageError
 
 # summary.json keys first in sweep.csv, in this order; the rest follow sorted
 LEADING = ("status", "exit_code", "wall_time_s", "steps", "particles", "fluid_particles", "final_time", "dx",
@@ -109,7 +109,8 @@ def run_point(case_data: dict, run_dir: str) -> dict:
     try:
         return execute(validate_case(case_data), Path(run_dir), quiet=True, progress=False)
     except Exception as exc:  # noqa: BLE001  (geometry errors surface only when the scene is built)
-        return {"status": "error", "exit_code": 2, "exit_reason": f"{type(exc).__name__}: {exc}", "run_dir": run_dir}
+        code = exc.exit_code if isinstance(exc, SphFloatError) else 1  # anything else is a bug
+        return {"status": "error", "exit_code": code, "exit_reason": f"{type(exc).__name__}: {exc}", "run_dir": run_dir}
 
 
 def _local(jobs: list[tuple[dict, str]], workers: int):

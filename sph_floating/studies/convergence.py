@@ -14,7 +14,8 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
-from ..case.loading import CaseError, load_case
+from ..case.loading import load_case
+from ..errors import UsageError
 from ..validation import metrics
 
 COLUMNS = ("dx", "particles", "steps", "wall_time_s", "status", "value", "error", "observed_order")
@@ -38,7 +39,7 @@ def run_study(case_path: str, dxs: list[float], overrides: list[str], out_dir: P
     from ..run import execute
 
     if len(dxs) < 2 or len(set(dxs)) != len(dxs) or min(dxs) <= 0:
-        raise CaseError(f"--dx: give at least two different positive spacings, got {dxs}")
+        raise UsageError(f"--dx: give at least two different positive spacings, got {dxs}")
     dxs = sorted(dxs, reverse=True)  # coarse (fast) first: a bad case fails early and cheaply
     # every resolution is validated before anything runs
     cases = [load_case(case_path, [*overrides, f"numerics.dx={dx!r}", "output.vtu=false"]) for dx in dxs]
