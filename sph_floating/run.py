@@ -23,6 +23,7 @@ from .case.loading import case_to_yaml
 from .case.models import Case
 from .io.checkpoint import read_checkpoint, write_checkpoint
 from .io.record import RunRecord
+from .io.rundir import claim_run_dir
 from .io.vtu import VTUSeries
 from .schedules import IterationInterval, TimeInterval, WallTimeInterval
 from .diagnostics import Diagnostics
@@ -192,7 +193,7 @@ def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progre
     With resume, continue the run in run_dir from its checkpoint (case as given, e.g. a later t_end)."""
     scene = scene if scene is not None else build_scene(case)
     run_dir = Path(run_dir) if run_dir is not None else default_run_dir(case)
-    run_dir.mkdir(parents=True, exist_ok=True)
+    run_dir_lock = claim_run_dir(run_dir, resume)  # refuses a directory another run holds or wrote
     case_yaml = case_to_yaml(case)
     (run_dir / "case.resolved.yaml").write_text(case_yaml)
     log = _logger(run_dir, console=not quiet)
@@ -318,4 +319,5 @@ def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progre
         for hnd in list(log.handlers):
             hnd.close()
             log.removeHandler(hnd)
+        run_dir_lock.release()
     return summary
