@@ -1,0 +1,101 @@
+"""The body coupling's solve (components/coupling.py) on a box with a prescribed surface pressure.
+
+The fluid is replaced by a stand-in that hands the coupling the two parts of the surface pressure,
+p_s = p0_s - a_s . R_s. With R = 0 there is no added mass (K = 0) and the solve is Newton's law;
+with R_s = -lam n_s on the whole outline (fluid all round, pulled along with the wall) K is
+diagonal and known in closed form, so the accelerations are too.
+
+The pressure p0 = a0 + b x + e z + c x z (x, z from the centre of gravity) is linear along each
+edge of the upright box, so the midpoint rule of the surface elements integrates the force exactly:
+F = -A (b, e). The moment about the centre of gravity sums x^2 (z^2) over the elements of the
+horizontal (vertical) edges; for N elements of length l on an edge of length L that midpoint sum is
+S(L, l) = (L^3 - L l^2) / 12, and M = c (W S(H) - H S(W)).
+"""
+
+import numpy as np
+import pytest
+
+from sph_floating.case.loading import validate_case
+from sph_floating.components.body import RigidBody
+from sph_floating.components.coupling import BodyCoupling
+
+from ..conftest import small_tank
+
+G = 9.81
+W, H, DX = 0.4, 0.2, 0.02  # 20 and 10 surface elements of length dx per edge
+A0, B, E, C = 300.0, 50.0, -2000.0, 4000.0  # p0 = A0 + B x + E z + C x z  [Pa]
+
+
+class PrescribedPressure:
+    """Stands in for the fluid system: the pressure terms of kernels.fluid.extrapolation_terms."""
+
+    def __init__(self, centre, lam=0.0, normals=None):
+        self.centre, self.lam, self.normals = np.asarray(centre, float), lam, normals
+
+    def pressure_terms(self, points):
+        x, z = (points - self.centre).T
+        p0 = A0 + B * x + E * z + C * x * z
+        r = np.zeros_like(points) if self.normals is None else -self.lam * self.normals
+        return p0, r, np.ones(len(points))
+
+
+def box_coupling(**body):
+    spec = {"shape": {"kind": "box", "width": W, "height": H}, "density": 500.0, "position": [1.0, 0.3], **body}
+    case = validate_case(small_tank(numerics={"dx": DX}, bodies={"box": spec}))
+    rigid = RigidBody.build("box", case.bodies["box"], DX, 3)
+    return BodyCoupling([rigid], G), rigid
+
+
+def midpoint_square_sum(length, element):
+    return (length**3 - length * element**2) / 12.0
+
+
+def exact_loads():
+    force = -W * H * np.array([B, E])
+    moment = C * (W * midpoint_square_sum(H, DX) - H * midpoint_square_sum(W, DX))
+    return force, moment
+
+
+def test_without_added_mass_the_solve_is_newtons_law():
+    coupling, rigid = box_coupling()
+    coupling.after_fluid(0.0, PrescribedPressure(coupling.q[0, :2]))
+    mass, inertia = rigid.props.mass, rigid.props.inertia
+    assert mass == pytest.approx(500.0 * W * H, rel=1e-12)
+    force, moment = exact_loads()
+    assert coupling.force[0] == pytest.approx(force, rel=1e-9)
+    assert coupling.moment[0] == pytest.approx(moment, rel=1e-9)
+    u = coupling.qddot[0]
+    assert u[:2] == pytest.approx(coupling.force[0] / mass + [0.0, -G], rel=1e-12)
+    assert u[2] == pytest.approx(coupling.moment[0] / inertia, rel=1e-12)
+
+
+def test_a_known_added_mass_gives_the_analytic_accelerations():
+    """R_s = -lam n_s makes K = -lam sum_s l_s g_s g_s^T with g_s = (n_x, n_z, r x n): for the box
+    K = -lam diag(2 H, 2 W, 2 S(W) + 2 S(H)), so (M - K) u = Q0 + M g gives each DOF its own
+    added mass; the load on the body is then M (u - g)."""
+    coupling, rigid = box_coupling()
+    lam = 30.0  # kg/m^2: rho0 times a third of a spacing of water attached to the wall
+    normals = rigid.surface_world(coupling.q[0])[1]
+    coupling.after_fluid(0.0, PrescribedPressure(coupling.q[0, :2], lam, normals))
+    mass, inertia = rigid.props.mass, rigid.props.inertia
+    added = lam * np.array([2 * H, 2 * W, 2 * midpoint_square_sum(W, DX) + 2 * midpoint_square_sum(H, DX)])
+    force, moment = exact_loads()
+    u = coupling.qddot[0]
+    assert u[0] == pytest.approx(force[0] / (mass + added[0]), rel=1e-9)
+    assert u[1] == pytest.approx((force[1] - mass * G) / (mass + added[1]), rel=1e-9)
+    assert u[2] == pytest.approx(moment / (inertia + added[2]), rel=1e-9)
+    # the added mass is comparable to the body's own, so the check is not dominated by M alone
+    assert 0.5 < added[1] / mass < 2.0
+    assert coupling.force[0] == pytest.approx(mass * (u[:2] - [0.0, -G]), rel=1e-9)
+    assert coupling.moment[0] == pytest.approx(inertia * u[2], rel=1e-9)
+
+
+def test_only_the_free_degrees_of_freedom_move():
+    coupling, rigid = box_coupling(free_dofs=["z"])
+    normals = rigid.surface_world(coupling.q[0])[1]
+    coupling.after_fluid(0.0, PrescribedPressure(coupling.q[0, :2], 30.0, normals))
+    force, _ = exact_loads()
+    mass = rigid.props.mass
+    u = coupling.qddot[0]
+    assert u[0] == 0.0 and u[2] == 0.0
+    assert u[1] == pytest.approx((force[1] - mass * G) / (mass + 30.0 * 2 * W), rel=1e-9)
