@@ -1,0 +1,149 @@
+"""The pair kernels of kernels/fluid.py on hand-built particle sets (no scene, no time stepping).
+
+Inputs are laid out as solver.py does: one CellGrid of cells 2h over every particle, fluid first.
+"""
+
+import numpy as np
+import pytest
+
+from sph_floating.kernels import fluid as fk
+from sph_floating.kernels.neighbours import CellGrid
+from sph_floating.kernels.smoothing import KERNELS
+
+RHO0, C0, DX = 1000.0, 20.0, 0.01
+H = 1.3 * DX
+B_TAIT = RHO0 * C0**2 / 7.0
+GRAVITY = (0.0, -9.81)
+
+
+def lattice(nx=16, nz=12, jitter=0.0, seed=0):
+    """Fluid particles on a square lattice of spacing DX, each moved by up to jitter * DX."""
+    gx, gz = np.meshgrid((np.arange(nx) + 0.5) * DX, (np.arange(nz) + 0.5) * DX)
+    x = np.column_stack([gx.ravel(), gz.ravel()])
+    x += np.random.default_rng(seed).uniform(-jitter, jitter, x.shape) * DX
+    return np.ascontiguousarray(x)
+
+
+def grid_over(*point_sets):
+    """A cell grid over all the given points (solver.py: cells of 2h, every particle listed)."""
+    x = np.concatenate(point_sets)
+    grid = CellGrid(x.min(0) - 2 * H, x.max(0) + 2 * H, 2.0 * H, len(x))
+    grid.update(np.ascontiguousarray(x))
+    return grid
+
+
+def rates(x, v, rho, m, kernel, gravity=GRAVITY, alpha=0.1, delta=None):
+    """fluid_rates (delta None) or fluid_rates_delta with the renormalised density gradient;
+    every particle is fluid (no walls). Returns (acc, drho)."""
+    n = len(x)
+    grid = grid_over(x)
+    p = np.empty(n)
+    fk.tait_pressure(rho, RHO0, B_TAIT, p)
+    acc, drho = np.zeros((n, 2)), np.zeros(n)
+    args = (n, x, v, rho, p, m, H, kernel, alpha, C0, *gravity, *grid.args, acc, drho)
+    if delta is None:
+        fk.fluid_rates(*args)
+    else:
+        grad = np.zeros((n, 2))
+        fk.renormalised_density_gradient(n, x, rho, m, H, kernel, *grid.args, grad)
+        fk.fluid_rates_delta(*args, delta, grad)
+    return acc, drho
+
+
+def disordered_fluid(seed=3):
+    """A jittered lattice with random masses, densities (+-2 %) and velocities (0.5 m/s)."""
+    rng = np.random.default_rng(seed)
+    x = lattice(jitter=0.3, seed=seed)
+    n = len(x)
+    m = RHO0 * DX**2 * rng.uniform(0.9, 1.1, n)
+    rho = RHO0 * rng.uniform(0.98, 1.02, n)
+    v = rng.normal(0.0, 0.5, (n, 2))
+    return x, v, rho, m
+
+
+@pytest.mark.parametrize("delta", [None, 0.1], ids=["plain", "delta"])
+@pytest.mark.parametrize("name", list(KERNELS))
+def test_fluid_pairs_conserve_linear_and_angular_momentum(name, delta):
+    """Each pair force is m_i m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij: equal and
+    opposite and along x_ij, so without gravity and walls sum m_i a_i and sum x_i x m_i a_i
+    vanish to round-off, viscosity and density diffusion included."""
+    x, v, rho, m = disordered_fluid()
+    acc, _ = rates(x, v, rho, m, KERNELS[name], gravity=(0.0, 0.0), delta=delta)
+    forces = m[:, None] * acc
+    scale = np.abs(forces).sum()
+    assert scale > 0.0
+    assert np.abs(forces.sum(0)).max() < 1e-13 * scale
+    torque = x[:, 0] * forces[:, 1] - x[:, 1] * forces[:, 0]
+    assert abs(torque.sum()) < 1e-13 * np.abs(torque).sum()
+
+
+@pytest.mark.parametrize("delta", [None, 0.1], ids=["plain", "delta"])
+@pytest.mark.parametrize("name", list(KERNELS))
+def test_fluid_at_rest_at_uniform_density_only_feels_gravity(name, delta):
+    """At rho0 the Tait pressure is zero: acc = g and drho/dt = 0 exactly, edges included. At a
+    uniform density above rho0 the pressure is uniform and the lattice's symmetry cancels its
+    gradient wherever the kernel support is full (two smoothing lengths from the edges)."""
+    x = lattice()
+    n = len(x)
+    m, v = np.full(n, RHO0 * DX**2), np.zeros((n, 2))
+    acc, drho = rates(x, v, np.full(n, RHO0), m, KERNELS[name], delta=delta)
+    assert np.array_equal(acc, np.tile(GRAVITY, (n, 1))) and np.array_equal(drho, np.zeros(n))
+
+    rho = np.full(n, 1.01 * RHO0)  # p = B (1.01^7 - 1), about 4 kPa
+    acc, drho = rates(x, v, rho, m, KERNELS[name], delta=delta)
+    interior = np.all((x > x.min(0) + 2 * H) & (x < x.max(0) - 2 * H), axis=1)
+    assert interior.sum() >= 20
+    p_over_rho_h = B_TAIT * (1.01**7 - 1) / rho[0] / H  # the size of one pair's acceleration
+    assert np.abs(acc[interior] - GRAVITY).max() < 1e-10 * p_over_rho_h
+    assert np.abs(acc[~interior] - GRAVITY).max() > 1e-3 * p_over_rho_h  # the edges are pushed out
+    assert np.array_equal(drho, np.zeros(n))
+
+
+@pytest.mark.parametrize("wall_acc", [(0.0, 0.0), (1.5, -4.0)], ids=["still", "accelerating"])
+@pytest.mark.parametrize("name", list(KERNELS))
+def test_wall_pressure_extrapolation_is_exact_on_a_linear_pressure(name, wall_acc):
+    """Adami et al. (2012): with p_f = p0 + rho0 (g - a_t) . (x_f - x0) at uniform density rho0,
+    p_t = [sum_f p_f W + (g - a_t) . sum_f rho0 (x_t - x_f) W] / sum_f W = p0 + rho0 (g - a_t) . (x_t - x0)
+    for any fluid arrangement and any target within reach of it: inside, at the edges, and in
+    two layers of wall below the bottom and beside a side."""
+    x = lattice(jitter=0.3, seed=5)
+    nf = len(x)
+    below = lattice(nx=16, nz=2) - [0.0, 2 * DX]
+    beside = lattice(nx=2, nz=12) + [16 * DX, 0.0]
+    targets = np.ascontiguousarray(np.concatenate([below, beside, x[::7]]))
+    a_t = np.tile(wall_acc, (len(targets), 1)).astype(float)
+    drive = np.subtract(GRAVITY, wall_acc)
+    x0, p0 = np.array([0.05, 0.12]), 200.0
+    rho = np.full(nf, RHO0)
+    p = p0 + RHO0 * (x - x0) @ drive
+    grid = grid_over(x, targets)  # the fluid indexes come first, as in the solver's arrays
+    everything = np.ascontiguousarray(np.concatenate([x, targets]))
+    out_p, wsum = np.zeros(len(targets)), np.zeros(len(targets))
+    fk.extrapolate_pressure(targets, a_t, everything, rho, p, nf, H, KERNELS[name], *GRAVITY, *grid.args,
+                            out_p, wsum)
+    assert np.all(wsum > 0.0)
+    exact = p0 + RHO0 * (targets - x0) @ drive
+    assert np.allclose(out_p, exact, rtol=0.0, atol=1e-10 * RHO0 * 9.81 * 0.12)
+    # the split form the body coupling uses gives the same pressure: p = p0_t - a_t . R_t
+    p_still, r, _ = np.zeros(len(targets)), np.zeros((len(targets), 2)), np.zeros(len(targets))
+    fk.extrapolation_terms(targets, everything, rho, p, nf, H, KERNELS[name], *GRAVITY, *grid.args, p_still, r, wsum)
+    assert np.allclose(p_still - (a_t * r).sum(1), out_p, rtol=0.0, atol=1e-10 * RHO0 * 9.81 * 0.12)
+
+
+@pytest.mark.parametrize("name", list(KERNELS))
+def test_density_diffusion_vanishes_on_a_uniform_density(name):
+    """psi_ij = 2 (rho_j - rho_i) x_ji / r^2 - (G_i + G_j) is zero when rho is uniform (G = 0 from the
+    renormalised gradient), so fluid_rates_delta gives fluid_rates' rates on a disordered, moving
+    fluid; a perturbed density is diffused (the term is switched on, not dropped)."""
+    x, v, _, m = disordered_fluid(seed=8)
+    uniform = np.full(len(x), 1.005 * RHO0)
+    acc_plain, drho_plain = rates(x, v, uniform, m, KERNELS[name])
+    acc_delta, drho_delta = rates(x, v, uniform, m, KERNELS[name], delta=0.1)
+    assert np.array_equal(acc_delta, acc_plain)
+    assert np.allclose(drho_delta, drho_plain, rtol=0.0, atol=1e-12 * np.abs(drho_plain).max())
+    # a density wave of wavelength 2 pi L, v = 0: the continuity term is zero, the diffusion
+    # about delta h c0 laplacian(rho) = delta h c0 A rho0 / L^2
+    amplitude, wave = 0.002, 3 * DX
+    bumpy = uniform * (1.0 + amplitude * np.sin(x[:, 0] / wave))
+    _, drho_delta = rates(x, np.zeros_like(v), bumpy, m, KERNELS[name], delta=0.1)
+    assert np.abs(drho_delta).max() > 0.25 * 0.1 * H * C0 * amplitude * RHO0 / wave**2
