@@ -72,7 +72,7 @@ def _lock(run_dir: Path):
     path = run_dir / LOCK_NAME
     while True:
         try:
-            handle = open(path, "a+")
+            handle = open(path, "a+")  # noqa: SIM115  (held open for the whole run: the lock lives with it)
         except OSError as exc:
             raise OutputError(f"{run_dir}: cannot write in the run directory ({_reason(exc, run_dir)})") from None
         if fcntl is None:
