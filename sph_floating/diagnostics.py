@@ -1,4 +1,6 @@
-"""Health checks of a run, called on a schedule (every few steps), never inside the kernels.
+"""The fluid's own health, on schedules (never inside the kernels): its series of global values
+with the Mach check, and the checks of non-finite values, escape, density, time step and
+energy; then the checks the components hand over (components/base.py).
 
 Fatal conditions raise InstabilityError with the likely cause and the fix, after marking the
 offending particles (`flagged`) for the diagnostic snapshot. Warnings are logged once each and
@@ -12,17 +14,66 @@ import math
 import numpy as np
 
 from .kernels.fluid import count_nonfinite
+from .schedules import IterationInterval
 from .simulation import InstabilityError
 
+MACH_LIMIT = 0.1
 DENSITY_WARN, DENSITY_FATAL = 0.03, 0.2
 DT_COLLAPSE = 1e-3  # fatal when dt falls below this fraction of the first step's dt
-ACCEL_JUMP = 100.0  # warn when a body's acceleration jumps by this factor over its running scale
 ENERGY_GROWTH = 0.05  # warn: of max(kinetic energy, fluid weight x dx)
 ENERGY_FATAL = 0.5  # stop: of the initial potential energy above the tank bottom
 
 
-class Diagnostics:
+class SeriesRecorder:
+    """Global diagnostics every `time.series_every` steps: /series in run.h5."""
+
+    name = "series"
+    NAMES = ("time", "step", "dt", "kinetic_energy", "max_speed", "max_mach", "max_density_deviation")
+
     def __init__(self, scene, log):
+        self.schedule = IterationInterval(scene.case.time.series_every)
+        self.rows: list[tuple] = []
+        self.log = log
+        self.max_mach = 0.0
+        self.max_density_deviation = 0.0
+        self.mach_warned = False
+
+    def __call__(self, sim) -> None:
+        sys = sim.system
+        sys.ensure_fresh(sim.t)
+        vmax = float(np.sqrt((sys.v[: sys.nf] ** 2).sum(1).max()))
+        mach = vmax / sim.scene.c0
+        dev = sys.max_density_deviation()
+        self.max_mach = max(self.max_mach, mach)
+        self.max_density_deviation = max(self.max_density_deviation, dev)
+        if mach > MACH_LIMIT and not self.mach_warned:
+            self.mach_warned = True
+            self.log.warning(f"t = {sim.t:.4g} s: Mach number {mach:.3f} exceeds {MACH_LIMIT}; "
+                             f"raise fluid.sound_speed (now {sim.scene.c0:.3g} m/s) for a weakly-compressible flow")
+        self.rows.append((sim.t, sim.step, sim.dt, sys.kinetic_energy(), vmax, mach, dev))
+
+    def state(self) -> dict:
+        return {"max_mach": self.max_mach, "max_density_deviation": self.max_density_deviation,
+                "mach_warned": self.mach_warned}
+
+    def restore(self, state: dict) -> None:
+        self.max_mach, self.max_density_deviation = state["max_mach"], state["max_density_deviation"]
+        self.mach_warned = state["mach_warned"]
+
+    def flush(self, record) -> None:
+        if self.rows:
+            cols = np.array(self.rows, float)
+            record.append_series("series", {k: cols[:, i] for i, k in enumerate(self.NAMES)})
+            self.rows = []
+
+    def write_csv(self, run_dir, record) -> None:
+        pass  # the series stays in run.h5 only
+
+
+class Diagnostics:
+    """The health checks, every few steps: the fluid's, then each component's."""
+
+    def __init__(self, scene, log, components=()):
         self.scene = scene
         self.log = log
         self.lower = np.array(scene.grid_lower)
@@ -30,38 +81,23 @@ class Diagnostics:
         self.warned: dict[str, str] = {}
         self.flagged = np.zeros(scene.n_fluid, bool)
         self.dt_first = None
-        self.accel_scale = None
-        # energy may only grow where something drives the flow
-        driven = scene.wavemaker is not None or any(b.spec.motion == "prescribed" for b in scene.bodies)
-        self.closed = not driven
+        self.checks = [check for c in components for check in c.checks()]
+        # energy may only grow where something drives the flow; the energy of the others counts
+        self.closed = not any(c.drives_flow for c in components)
+        self.components = list(components)
         self.energy0 = None
         self.energy_scale = 0.0
         self.potential0 = 1.0
         self.energy_drift = None  # (E - E0) / (initial potential energy above the bottom), closed tanks
-        self.fluid_in_bodies: dict[str, dict] = {}  # per body: checks that found fluid inside, deepest
-        self.beach = None
-        self.fluid_in_beach = None  # the same tally for the beach, in scenes that have one
-        if scene.case.beach is not None:
-            from .build import beach_faces, beach_polygon
-
-            self.beach = beach_polygon(scene.case)
-            self.beach_faces = beach_faces(scene.case)
-            self.fluid_in_beach = _tally()
 
     def state(self) -> dict:
         return {"warned": self.warned, "dt_first": self.dt_first, "energy0": self.energy0,
-                "energy_scale": self.energy_scale, "potential0": self.potential0,
-                "fluid_in_bodies": self.fluid_in_bodies, "fluid_in_beach": self.fluid_in_beach,
-                "accel_scale": None if self.accel_scale is None else self.accel_scale.tolist()}
+                "energy_scale": self.energy_scale, "potential0": self.potential0}
 
     def restore(self, state: dict) -> None:
         self.warned, self.dt_first = dict(state["warned"]), state["dt_first"]
         self.energy0, self.energy_scale = state["energy0"], state["energy_scale"]
         self.potential0 = state["potential0"]
-        self.fluid_in_bodies = {k: dict(v) for k, v in state.get("fluid_in_bodies", {}).items()}
-        if self.beach is not None and state.get("fluid_in_beach"):
-            self.fluid_in_beach = dict(state["fluid_in_beach"])
-        self.accel_scale = None if state["accel_scale"] is None else np.array(state["accel_scale"])
 
     def warn(self, key: str, message: str) -> None:
         if key not in self.warned:
@@ -71,6 +107,9 @@ class Diagnostics:
     @property
     def warnings(self) -> list[str]:
         return list(self.warned.values())
+
+    def flag(self, mask: np.ndarray) -> None:
+        self.flagged |= mask
 
     def fail(self, message: str, flagged: np.ndarray | None = None) -> None:
         if flagged is not None:
@@ -109,98 +148,19 @@ class Diagnostics:
                       f"{sim.dt_control.limiter} limit) {at}. Likely cause: particles are crushed against a wall "
                       "or body (a body overlapping the water at release, an under-resolved impact); refine "
                       "numerics.dx or release the body clear of the water")
-        if sim.bodies is not None:
-            self._bodies(sim, at)
-        if self.beach is not None:
-            self._fluid_in_beach(sim, at)
+        for check in self.checks:
+            check(sim, self, at)
         if self.closed:
             self._energy(sim, at)
-
-    def _bodies(self, sim, at: str) -> None:
-        acc = np.abs(sim.bodies.qddot[:, :2]).max(1)
-        g = max(self.scene.gravity, 1e-9)
-        if self.accel_scale is None:
-            self.accel_scale = np.maximum(acc, g)
-        jump = acc > ACCEL_JUMP * self.accel_scale
-        for k in np.nonzero(jump)[0]:
-            name = sim.bodies.bodies[k].name
-            self.warn(f"jump-{name}", f"body '{name}' acceleration jumped to {acc[k]:.3g} m/s2 "
-                      f"({acc[k] / self.accel_scale[k]:.0f} x its running scale) {at}; its loads may be "
-                      "under-resolved: refine numerics.dx or name numerics.density_diffusion")
-        self.accel_scale = np.maximum(0.99 * self.accel_scale + 0.01 * acc, g)
-        self._fluid_in_bodies(sim, at)
-        self._bodies_in_tank(sim, at)
-
-    def _bodies_in_tank(self, sim, at: str) -> None:
-        """No solid contact is modelled: a body that reaches a tank wall is carried by a squeezed
-        film of fluid only; one that passes into the wall stops the run."""
-        L = self.scene.case.tank.length
-        dx = self.scene.dx
-        x = sim.system.x
-        for body in sim.bodies.bodies:
-            bx = x[body.start:body.stop]
-            # body particles sit dx/2 inside the body's surface
-            depth = max(-bx[:, 1].min(), -bx[:, 0].min(), bx[:, 0].max() - L) + 0.5 * dx
-            if depth > 0.0:
-                self.warn(f"wall-{body.name}", f"body '{body.name}' touches the tank wall {at}; no solid contact "
-                          "is modelled, only the fluid film between them carries the load")
-            if depth > 2.0 * dx:
-                self.fail(f"body '{body.name}' went {depth:.3g} m into the tank wall {at}: sph_floating models no "
-                          "solid contact; a body this heavy rests on the bottom, which is outside its scope "
-                          "(lower its density, or fix it with motion: fixed)")
-
-    def _fluid_in_bodies(self, sim, at: str) -> None:
-        """Fluid particles whose centre lies inside a body's solid, and how deep: the normal
-        distance below the nearest surface element (its first layer of boundary particles is at
-        dx / 2, a wall is many dx thick). The deepest over the run goes to summary.json."""
-        from .build import _world_solid
-
-        x = sim.system.x[: sim.system.nf]
-        dx = self.scene.dx
-        for k, body in enumerate(sim.bodies.bodies):
-            q = sim.bodies.q[k]
-            inside = _world_solid(body, q).contains(x)
-            n = int(inside.sum())
-            if not n:
-                continue
-            self.flagged |= inside
-            mid, normal = body.surface_world(q)
-            pts = x[inside]
-            nearest = np.argmin(((pts[:, None, :] - mid[None, :, :]) ** 2).sum(-1), axis=1)
-            depth = float(np.max(((mid[nearest] - pts) * normal[nearest]).sum(1))) / dx
-            _count(self.fluid_in_bodies.setdefault(body.name, _tally()), depth)
-            self.warn(f"inside-{body.name}", f"{n} fluid particles are inside body '{body.name}' {at}, the deepest "
-                      f"{depth:.2f} dx below its surface: the body wall leaks; refine numerics.dx or lower "
-                      "numerics.cfl (summary.json: fluid_in_bodies, over the whole run)")
-
-    def _fluid_in_beach(self, sim, at: str) -> None:
-        """Fluid centres inside the beach and how deep below its sloping surface (its first layer of
-        boundary particles is at dx / 2)."""
-        from .geometry import distance_to_segments
-
-        x = sim.system.x[: sim.system.nf]
-        inside = self.beach.contains(x)
-        n = int(inside.sum())
-        if not n:
-            return
-        self.flagged |= inside
-        depth = float(distance_to_segments(x[inside], *self.beach_faces).max()) / self.scene.dx
-        _count(self.fluid_in_beach, depth)
-        self.warn("inside-beach", f"{n} fluid particles are inside the beach {at}, the deepest {depth:.2f} dx below "
-                  "its surface (its first layer of boundary particles is 0.5 dx deep); if that grows, refine "
-                  "numerics.dx or, where waves break on it, name numerics.tension: clipped (summary.json: "
-                  "fluid_in_beach, over the whole run)")
 
     def _energy(self, sim, at: str) -> None:
         sys = sim.system
         nf = sys.nf
         g = self.scene.gravity
         e = sys.kinetic_energy() + g * float(np.dot(sys.m[:nf], sys.x[:nf, 1]))
-        if sim.bodies is not None:
-            for k, body in enumerate(sim.bodies.bodies):
-                qd = sim.bodies.qdot[k]
-                e += 0.5 * body.props.mass * (qd[0] ** 2 + qd[1] ** 2) + 0.5 * body.props.inertia * qd[2] ** 2
-                e += body.props.mass * g * sim.bodies.q[k, 1]
+        for component in self.components:
+            for term in component.energy_terms(g):
+                e += term
         if self.energy0 is None:
             self.energy0 = e
             self.energy_scale = max(float(sys.m[:nf].sum()) * g * self.scene.dx, 1e-30)
@@ -214,12 +174,3 @@ class Diagnostics:
         if e - self.energy0 > ENERGY_GROWTH * self.energy_scale and math.isfinite(e):
             self.warn("energy", f"mechanical energy grew by {e - self.energy0:.3g} J/m in a closed, unforced tank "
                       f"{at}: a sign of instability; name numerics.density_diffusion: 0.1 or lower numerics.cfl")
-
-
-def _tally() -> dict:
-    return {"checks_with_fluid_inside": 0, "max_depth_over_dx": 0.0}
-
-
-def _count(tally: dict, depth: float) -> None:
-    tally["checks_with_fluid_inside"] += 1
-    tally["max_depth_over_dx"] = max(tally["max_depth_over_dx"], depth)

@@ -1,13 +1,12 @@
 """One run: the run directory, its outputs and the callbacks that write them.
 
-Run directory: case.resolved.yaml, run.log, run.h5, summary.json, bodies/<name>.csv,
+Run directory: case.resolved.yaml, run.log, run.h5, summary.json, bodies/<name>.csv, gauges.csv,
 vtu/<group>_<n>.vtu and <group>.pvd (if output.vtu).
 Exit codes: 0 completed, 1 unstable, 130 interrupted.
 """
 
 from __future__ import annotations
 
-import csv
 import datetime
 import json
 import logging
@@ -21,17 +20,13 @@ import numpy as np
 from .build import Scene, build_scene
 from .case.loading import case_to_yaml
 from .case.models import Case
+from .diagnostics import Diagnostics, SeriesRecorder
 from .io.checkpoint import read_checkpoint, write_checkpoint
 from .io.record import RunRecord
 from .io.rundir import claim_run_dir
 from .io.vtu import VTUSeries
 from .schedules import IterationInterval, TimeInterval, WallTimeInterval
-from .diagnostics import Diagnostics
 from .simulation import InstabilityError, Simulation
-
-MACH_LIMIT = 0.1
-BODY_FIELDS = ("time", "x", "z", "angle", "u", "w", "omega", "ax", "az", "alpha", "fx", "fz", "moment")
-BODY_UNITS = ("s", "m", "m", "rad", "m/s", "m/s", "rad/s", "m/s2", "m/s2", "rad/s2", "N/m", "N/m", "N m/m")
 
 
 def default_run_dir(case: Case) -> Path:
@@ -48,83 +43,39 @@ def group_fields(sim: Simulation) -> dict[str, dict[str, np.ndarray]]:
     return out
 
 
-class SeriesRecorder:
-    """Global diagnostics every `time.series_every` steps: /series in run.h5."""
+class RunOutputs:
+    """What a run writes as it goes: snapshots (run.h5, VTU), the recorders' series, checkpoints."""
 
-    NAMES = ("time", "step", "dt", "kinetic_energy", "max_speed", "max_mach", "max_density_deviation")
+    def __init__(self, run_dir: Path, record: RunRecord, vtu: VTUSeries | None, recorders: list,
+                 schedules: dict, series: SeriesRecorder, diagnostics: Diagnostics):
+        self.run_dir, self.record, self.vtu = run_dir, record, vtu
+        self.recorders, self.schedules = recorders, schedules
+        self.series, self.diagnostics = series, diagnostics
+        self.last_snapshot = None  # the step of the latest snapshot
 
-    def __init__(self, log: logging.Logger):
-        self.rows: list[tuple] = []
-        self.log = log
-        self.max_mach = 0.0
-        self.max_density_deviation = 0.0
-        self.mach_warned = False
+    def flush_series(self) -> None:
+        for recorder in self.recorders:
+            recorder.flush(self.record)
 
-    def __call__(self, sim: Simulation) -> None:
-        sys = sim.system
-        sys.ensure_fresh(sim.t)
-        vmax = float(np.sqrt((sys.v[: sys.nf] ** 2).sum(1).max()))
-        mach = vmax / sim.scene.c0
-        dev = sys.max_density_deviation()
-        self.max_mach = max(self.max_mach, mach)
-        self.max_density_deviation = max(self.max_density_deviation, dev)
-        if mach > MACH_LIMIT and not self.mach_warned:
-            self.mach_warned = True
-            self.log.warning(f"t = {sim.t:.4g} s: Mach number {mach:.3f} exceeds {MACH_LIMIT}; "
-                             f"raise fluid.sound_speed (now {sim.scene.c0:.3g} m/s) for a weakly-compressible flow")
-        self.rows.append((sim.t, sim.step, sim.dt, sys.kinetic_energy(), vmax, mach, dev))
+    def snapshot(self, sim: Simulation) -> None:
+        sim.system.ensure_fresh(sim.t)
+        fields = group_fields(sim)
+        self.record.snapshot(sim.t, sim.step, fields)
+        self.flush_series()
+        if self.vtu:
+            self.vtu.write(sim.t, fields)
+        self.last_snapshot = sim.step
 
-    def state(self) -> dict:
-        return {"max_mach": self.max_mach, "max_density_deviation": self.max_density_deviation,
-                "mach_warned": self.mach_warned}
+    def checkpoint(self, sim: Simulation) -> None:
+        self.flush_series()
+        self.record.flush()
+        write_checkpoint(self.run_dir, sim, self.schedules,
+                         {"series": self.series.state(), "diagnostics": self.diagnostics.state()},
+                         {c.name: c.state_for_checkpoint() for c in sim.components})
 
-    def restore(self, state: dict) -> None:
-        self.max_mach, self.max_density_deviation = state["max_mach"], state["max_density_deviation"]
-        self.mach_warned = state["mach_warned"]
-
-    def flush(self, record: RunRecord) -> None:
-        if self.rows:
-            cols = np.array(self.rows, float)
-            record.append_series("series", {k: cols[:, i] for i, k in enumerate(self.NAMES)})
-            self.rows = []
-
-
-class BodyRecorder:
-    """Every step: each body's state, accelerations and fluid loads (time t, rates fresh at t)."""
-
-    def __init__(self, sim: Simulation):
-        self.bodies = sim.bodies
-        self.rows = [[] for _ in sim.bodies.bodies]
-
-    def __call__(self, sim: Simulation) -> None:
-        sim.system.ensure_fresh(sim.t)  # the next step's first stage reuses this evaluation
-        bc = self.bodies
-        for k in range(len(bc.bodies)):
-            row = (sim.t, *bc.q[k], *bc.qdot[k], *bc.qddot[k], *bc.force[k], bc.moment[k])
-            self.rows[k].append(row)
-
-    def flush(self, record: RunRecord) -> None:
-        for k, body in enumerate(self.bodies.bodies):
-            if not self.rows[k]:
-                continue
-            a = np.array(self.rows[k], float)
-            record.append_series(f"bodies/{body.name}", {
-                "time": a[:, 0], "position": a[:, 1:3], "angle": a[:, 3], "velocity": a[:, 4:6],
-                "omega": a[:, 6], "acceleration": a[:, 7:9], "angular_acceleration": a[:, 9],
-                "force": a[:, 10:12], "moment": a[:, 12]})
-            self.rows[k] = []
-
-    def write_csv(self, run_dir: Path, record: RunRecord) -> None:
-        """bodies/<name>.csv from run.h5 (the whole history, also across a resume)."""
-        (run_dir / "bodies").mkdir(exist_ok=True)
-        for body in self.bodies.bodies:
-            g = record.f[f"bodies/{body.name}"]
-            cols = np.column_stack([g["time"][:], g["position"][:], g["angle"][:], g["velocity"][:], g["omega"][:],
-                                    g["acceleration"][:], g["angular_acceleration"][:], g["force"][:], g["moment"][:]])
-            with open(run_dir / "bodies" / f"{body.name}.csv", "w", newline="") as fh:
-                w = csv.writer(fh)
-                w.writerow([f"{n} [{u}]" for n, u in zip(BODY_FIELDS, BODY_UNITS)])
-                w.writerows(("%.9g" % v for v in row) for row in cols)
+    def write_csv(self) -> None:
+        for recorder in self.recorders:
+            recorder.write_csv(self.run_dir, self.record)
 
 
 class Progress:
@@ -187,6 +138,46 @@ def _logger(run_dir: Path, console: bool) -> logging.Logger:
     return log
 
 
+def _restore(run_dir: Path, sim: Simulation, schedules: dict, series: SeriesRecorder,
+             diagnostics: Diagnostics) -> RunRecord:
+    """The state of a checkpoint into a fresh simulation; run.h5 reopened, cut at its time."""
+    extra, states = read_checkpoint(run_dir, sim, schedules)
+    series.restore(extra["series"])
+    diagnostics.restore(extra["diagnostics"])
+    for component in sim.components:
+        # checkpoints written before the components held their own state kept it with the diagnostics'
+        component.restore({**extra["diagnostics"], **states.get(component.name, {})})
+    return RunRecord.reopen(run_dir / "run.h5", sim.t)
+
+
+def run_summary(sim: Simulation, series: SeriesRecorder, diagnostics: Diagnostics, outcome: tuple[str, str, int],
+                wall: float, resume: bool, run_dir: Path) -> dict:
+    """summary.json: the run's own entries, then each component's."""
+    scene, case = sim.scene, sim.scene.case
+    status, reason, exit_code = outcome
+    summary = {
+        "case": case.name, "status": status, "exit_reason": reason, "exit_code": exit_code,
+        "wall_time_s": wall, "loop_wall_time_s": sim.loop_wall, "steps": sim.step,
+        "rhs_evaluations": sim.system.n_evaluations,
+        "particles": scene.n_particles, "fluid_particles": scene.n_fluid,
+        "final_time": sim.t, "start_time": case.time.start, "t_end": case.time.t_end,
+        "dx": scene.dx, "h": scene.h, "sound_speed": scene.c0,
+        "min_dt": sim.min_dt if math.isfinite(sim.min_dt) else None,
+        "dt_limiter_steps": sim.limiter_steps,
+        "max_mach": series.max_mach, "max_density_deviation": series.max_density_deviation,
+        "particle_steps_per_s": scene.n_particles * sim.step / max(sim.loop_wall, 1e-9),
+        "warnings": list(scene.warnings) + (["Mach number exceeded 0.1"] if series.mach_warned else [])
+        + diagnostics.warnings,
+        "energy_drift": diagnostics.energy_drift,
+        "fluid_in_bodies": {},  # in every summary (readers expect it); the bodies component fills it
+        "resumed": resume,
+        "run_dir": str(run_dir),
+    }
+    for component in sim.components:
+        summary.update(component.summary())
+    return summary
+
+
 def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progress: bool | None = None,
             scene: Scene | None = None, resume: bool = False) -> dict:
     """Run a case to its end (or failure) and return the summary (also written to summary.json).
@@ -204,69 +195,36 @@ def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progre
              f"{', '.join(scene.components)}")
 
     sim = Simulation(scene)
-    series = SeriesRecorder(log)
-    bodies = BodyRecorder(sim) if sim.bodies else None
-    gauges = None
-    if case.gauges is not None:
-        from .components.gauges import GaugeRecorder
-
-        gauges = GaugeRecorder(scene)
-    diagnostics = Diagnostics(scene, log)
-    schedules = {"snapshots": TimeInterval(case.time.output_every, case.time.start)}
-    if gauges:
-        schedules["gauges"] = TimeInterval(case.gauges.every, case.time.start)
+    series = SeriesRecorder(scene, log)
+    diagnostics = Diagnostics(scene, log, sim.components)
+    recorders = [r for c in sim.components for r in c.recorders()] + [series]
+    snapshots = TimeInterval(case.time.output_every, case.time.start)
+    # time schedules: a resume restores how many of their times have passed
+    schedules = {"snapshots": snapshots, **{r.name: r.schedule for r in recorders if isinstance(r.schedule, TimeInterval)}}
     if resume:
-        extra = read_checkpoint(run_dir, sim, schedules)
-        series.restore(extra["series"])
-        diagnostics.restore(extra["diagnostics"])
-        record = RunRecord.reopen(run_dir / "run.h5", sim.t)
+        record = _restore(run_dir, sim, schedules, series, diagnostics)
         record.f["case"][()] = case_yaml
         log.info(f"resumed at t = {sim.t:.6g} s, step {sim.step}")
     else:
         record = RunRecord(run_dir / "run.h5", case_yaml, [(g.name, g.size) for g in scene.groups])
     vtu = VTUSeries(run_dir, [g.name for g in scene.groups], record.f["snapshots/time"][:]) if case.output.vtu else None
-    last_snapshot = [sim.step if resume else None]
+    out = RunOutputs(run_dir, record, vtu, recorders, schedules, series, diagnostics)
+    if resume:
+        out.last_snapshot = sim.step
 
-    def flush_series() -> None:
-        series.flush(record)
-        if bodies:
-            bodies.flush(record)
-        if gauges:
-            gauges.flush(record)
-
-    def snapshot(s: Simulation) -> None:
-        s.system.ensure_fresh(s.t)
-        fields = group_fields(s)
-        record.snapshot(s.t, s.step, fields)
-        flush_series()
-        if vtu:
-            vtu.write(s.t, fields)
-        last_snapshot[0] = s.step
-
-    def checkpoint(s: Simulation) -> None:
-        flush_series()
-        record.flush()
-        write_checkpoint(run_dir, s, schedules, {"series": series.state(), "diagnostics": diagnostics.state()})
-
-    if bodies:
-        sim.add_callback(IterationInterval(1), bodies)
-    if gauges:
-        sim.add_callback(schedules["gauges"], gauges)
-    sim.add_callback(IterationInterval(case.time.series_every), series)
+    for recorder in recorders:
+        sim.add_callback(recorder.schedule, recorder)
     sim.add_callback(IterationInterval(10), diagnostics)
-    sim.add_callback(schedules["snapshots"], snapshot)
-    sim.add_callback(WallTimeInterval(case.output.checkpoint_every), checkpoint)
+    sim.add_callback(snapshots, out.snapshot)
+    sim.add_callback(WallTimeInterval(case.output.checkpoint_every), out.checkpoint)
     show = (not quiet and os.isatty(1)) if progress is None else progress
     prog = Progress(sim.t, case.time.t_end, show)
     sim.add_callback(WallTimeInterval(0.25), prog)
 
     if not resume:
-        if bodies:
-            bodies(sim)
-        if gauges:
-            gauges(sim)
-        series(sim)
-        snapshot(sim)
+        for recorder in recorders:
+            recorder(sim)
+        out.snapshot(sim)
     wall0 = time.perf_counter()
     status, reason, exit_code = "completed", "reached t_end", 0
     try:
@@ -282,35 +240,13 @@ def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progre
         prog.stop()
         wall = time.perf_counter() - wall0
         if status != "unstable":
-            if last_snapshot[0] != sim.step and status == "completed":
-                snapshot(sim)
-            checkpoint(sim)  # the last consistent state: `--resume` continues from here
+            if out.last_snapshot != sim.step and status == "completed":
+                out.snapshot(sim)
+            out.checkpoint(sim)  # the last consistent state: `--resume` continues from here
         else:
-            flush_series()
-        summary = {
-            "case": case.name, "status": status, "exit_reason": reason, "exit_code": exit_code,
-            "wall_time_s": wall, "loop_wall_time_s": sim.loop_wall, "steps": sim.step,
-            "rhs_evaluations": sim.system.n_evaluations,
-            "particles": scene.n_particles, "fluid_particles": scene.n_fluid,
-            "final_time": sim.t, "start_time": case.time.start, "t_end": case.time.t_end,
-            "dx": scene.dx, "h": scene.h, "sound_speed": scene.c0,
-            "min_dt": sim.min_dt if math.isfinite(sim.min_dt) else None,
-            "dt_limiter_steps": sim.limiter_steps,
-            "max_mach": series.max_mach, "max_density_deviation": series.max_density_deviation,
-            "particle_steps_per_s": scene.n_particles * sim.step / max(sim.loop_wall, 1e-9),
-            "warnings": list(scene.warnings) + (["Mach number exceeded 0.1"] if series.mach_warned else [])
-            + diagnostics.warnings,
-            "energy_drift": diagnostics.energy_drift,
-            "fluid_in_bodies": diagnostics.fluid_in_bodies,
-            "resumed": resume,
-            "run_dir": str(run_dir),
-        }
-        if diagnostics.fluid_in_beach is not None:
-            summary["fluid_in_beach"] = diagnostics.fluid_in_beach
-        if bodies:
-            bodies.write_csv(run_dir, record)
-        if gauges:
-            gauges.write_csv(run_dir / "gauges.csv", record)
+            out.flush_series()
+        summary = run_summary(sim, series, diagnostics, (status, reason, exit_code), wall, resume, run_dir)
+        out.write_csv()
         record.close(status, summary)
         tmp = run_dir / "summary.json.tmp"
         tmp.write_text(json.dumps(summary, indent=2))

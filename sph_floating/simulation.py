@@ -17,20 +17,36 @@ class InstabilityError(RunError):
     """A run went unstable; the message names the likely cause and the fix."""
 
 
+def assemble_components(scene: Scene) -> list:
+    """The components the case names, in the order they act (components/base.py): a new
+    component is registered here, imported only when its case section is present."""
+    components = []
+    if scene.bodies:
+        from .components.bodies import Bodies
+
+        components.append(Bodies(scene))
+    if scene.wavemaker is not None:
+        components.append(scene.wavemaker)
+    if scene.case.beach is not None:
+        from .components.beach import Beach
+
+        components.append(Beach(scene))
+    if scene.case.gauges is not None:
+        from .components.gauges import Gauges
+
+        components.append(Gauges(scene))
+    return components
+
+
 class Simulation:
     def __init__(self, scene: Scene):
         self.scene = scene
         case = scene.case
-        components = []
-        self.bodies = None
-        if scene.bodies:
-            from .components.coupling import BodyCoupling
-
-            self.bodies = BodyCoupling(scene.bodies, scene.gravity)
-            components.append(self.bodies)
-        if scene.wavemaker is not None:
-            components.append(scene.wavemaker)
-        self.system = FluidSystem(scene, components)
+        self.components = assemble_components(scene)
+        bodies = self.component("bodies")
+        self.bodies = bodies.coupling if bodies is not None else None  # BodyCoupling: q, qdot, loads
+        # only what moves walls is called in every evaluation of the rates
+        self.system = FluidSystem(scene, [c for c in self.components if c.moves])
         self.stepper = SSPRK3(self.system)
         self.dt_control = TimeStepControl(self.system, case.numerics, case.time.dt_max)
         self.t = case.time.start
@@ -41,6 +57,10 @@ class Simulation:
         self.limiter_steps: dict[str, int] = {}
         self.callbacks: list[tuple[object, object]] = []
         self.loop_wall = 0.0
+
+    def component(self, name: str):
+        """The component called `name`, None when the case has none."""
+        return next((c for c in self.components if c.name == name), None)
 
     def add_callback(self, schedule, fn) -> None:
         self.callbacks.append((schedule, fn))

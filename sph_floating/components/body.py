@@ -134,6 +134,12 @@ class RigidBody:
         acc = qddot[:2] + alpha * np.stack([-r[:, 1], r[:, 0]], axis=1) - w * w * r
         return pos, vel, acc
 
+    def world_solid(self, q) -> Solid:
+        """The body's solid at state q."""
+        zero = np.zeros(3)
+        return Solid(tuple(self.kinematics(piece - self.props.cog_shape, q, zero, zero)[0]
+                           for piece in body_solid(self.spec).pieces))
+
     def surface_world(self, q):
         rot = rotation(q[2])
         return self.surf_mid @ rot.T + q[:2], self.surf_normal @ rot.T

@@ -11,10 +11,28 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..schedules import TimeInterval
+from .base import Component
+
+
+class Gauges(Component):
+    """The case's gauges: a recorder only (run.h5 /gauges/<name>, gauges.csv)."""
+
+    name = "gauges"
+
+    def __init__(self, scene):
+        self.recorder = GaugeRecorder(scene)
+
+    def recorders(self):
+        return [self.recorder]
+
 
 class GaugeRecorder:
+    name = "gauges"
+
     def __init__(self, scene):
         case = scene.case
+        self.schedule = TimeInterval(case.gauges.every, case.time.start)
         self.names = list(case.gauges.probes)
         self.specs = [case.gauges.probes[n] for n in self.names]
         dx = scene.dx
@@ -75,13 +93,13 @@ class GaugeRecorder:
             record.append_series(f"gauges/{name}", {"time": a[:, 0], "eta" if spec.kind == "elevation" else "p": a[:, i + 1]})
         self.rows = []
 
-    def write_csv(self, path, record) -> None:
+    def write_csv(self, run_dir, record) -> None:
         """gauges.csv from run.h5 (the whole history, also across a resume)."""
         cols = [record.f[f"gauges/{self.names[0]}/time"][:]]
         for name, spec in zip(self.names, self.specs):
             cols.append(record.f[f"gauges/{name}/{'eta' if spec.kind == 'elevation' else 'p'}"][:])
         head = ["time [s]"] + [f"{n} [{'m' if s.kind == 'elevation' else 'Pa'}]" for n, s in zip(self.names, self.specs)]
-        with open(path, "w") as fh:
+        with open(run_dir / "gauges.csv", "w") as fh:
             fh.write(",".join(head) + "\n")
             for row in np.column_stack(cols):
                 fh.write(",".join("%.9g" % v for v in row) + "\n")

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..case.models import PistonWavemaker
+from .base import Component
 
 
 def wavenumbers(omega, depth: float, gravity: float) -> np.ndarray:
@@ -109,8 +110,12 @@ def paddle_motion(spec: PistonWavemaker, target: WaveTarget, t: float) -> tuple[
     return (a * r * s, a * (r1 * s + r * w * co), a * (r2 * s + 2 * r1 * w * co - r * w * w * s))
 
 
-class Piston:
+class Piston(Component):
     """The paddle's boundary particles follow X(t); a component of the coupled system (no state)."""
+
+    name = "piston"
+    moves = True
+    drives_flow = True
 
     def __init__(self, spec: PistonWavemaker, target: WaveTarget, start: int, stop: int, x0: np.ndarray):
         self.spec, self.target = spec, target
@@ -128,6 +133,3 @@ class Piston:
         system.x[sl, 0] = self.x0[:, 0] + x
         system.v[sl, 0] = v
         system.wall_acc[sl, 0] = acc
-
-    def after_fluid(self, t: float, system) -> None:
-        pass

@@ -1,5 +1,10 @@
 """Checkpoints: everything the loop needs to continue bit for bit (particles, rates when they are
-fresh, bodies, schedules, step counter), written atomically to RUN_DIR/checkpoint.h5."""
+fresh, schedules, step counter, and what each component hands over), written atomically to
+RUN_DIR/checkpoint.h5.
+
+Layout: attrs (t, step, ..., schedules and extra as JSON); datasets x, v, rho, p, wall_acc, acc,
+drho; a group per component with state: its arrays as datasets, the rest as JSON in attr `state`.
+"""
 
 from __future__ import annotations
 
@@ -8,13 +13,16 @@ import os
 from pathlib import Path
 
 import h5py
+import numpy as np
 
 from ..errors import CaseError
 
 NAME = "checkpoint.h5"
 
 
-def write_checkpoint(run_dir: Path, sim, schedules: dict[str, object], extra: dict) -> None:
+def write_checkpoint(run_dir: Path, sim, schedules: dict[str, object], extra: dict,
+                     components: dict[str, dict]) -> None:
+    """components: per component name, its state_for_checkpoint()."""
     sys = sim.system
     tmp = run_dir / (NAME + ".tmp")
     with h5py.File(tmp, "w") as f:
@@ -30,14 +38,20 @@ def write_checkpoint(run_dir: Path, sim, schedules: dict[str, object], extra: di
         f.attrs["extra"] = json.dumps(extra)
         for key in ("x", "v", "rho", "p", "wall_acc", "acc", "drho"):
             f[key] = getattr(sys, key)
-        if sim.bodies is not None:
-            for key in ("q", "qdot", "qddot", "force", "moment"):
-                f[f"bodies/{key}"] = getattr(sim.bodies, key)
+        for name, state in components.items():
+            if not state:
+                continue
+            g = f.create_group(name)
+            for key, value in state.items():
+                if isinstance(value, np.ndarray):
+                    g[key] = value
+            g.attrs["state"] = json.dumps({k: v for k, v in state.items() if not isinstance(v, np.ndarray)})
     os.replace(tmp, run_dir / NAME)
 
 
-def read_checkpoint(run_dir: Path, sim, schedules: dict[str, object]) -> dict:
-    """Restore the state into a freshly built simulation; returns the `extra` dict."""
+def read_checkpoint(run_dir: Path, sim, schedules: dict[str, object]) -> tuple[dict, dict[str, dict]]:
+    """Restore the state into a freshly built simulation; returns the `extra` dict and, per
+    component name, the state it handed over (for its restore)."""
     path = Path(run_dir) / NAME
     sys = sim.system
     with h5py.File(path, "r") as f:
@@ -47,9 +61,6 @@ def read_checkpoint(run_dir: Path, sim, schedules: dict[str, object]) -> dict:
                 raise CaseError(f"{path}: the checkpoint does not fit this case ({key} has shape {f[key].shape}, "
                                 f"the scene {arr.shape}); resume only with overrides of time.t_end")
             arr[...] = f[key][...]
-        if sim.bodies is not None:
-            for key in ("q", "qdot", "qddot", "force", "moment"):
-                getattr(sim.bodies, key)[...] = f[f"bodies/{key}"][...]
         sim.t = float(f.attrs["t"])
         sim.step = int(f.attrs["step"])
         sys.fresh = bool(f.attrs["fresh"])
@@ -60,4 +71,8 @@ def read_checkpoint(run_dir: Path, sim, schedules: dict[str, object]) -> dict:
         sim.limiter_steps = json.loads(f.attrs["limiter_steps"])
         for k, count in json.loads(f.attrs["schedules"]).items():
             schedules[k].count = count
-        return json.loads(f.attrs["extra"])
+        components = {}
+        for name, g in f.items():
+            if isinstance(g, h5py.Group):
+                components[name] = {**json.loads(g.attrs.get("state", "{}")), **{k: ds[...] for k, ds in g.items()}}
+        return json.loads(f.attrs["extra"]), components
