@@ -1,7 +1,7 @@
 """Floating rigid bodies in motion: free flight, buoyancy, wedge entry (prescribed and free fall).
 
 Tolerances: draft within one particle spacing and the settled angle within 3 deg (issue 3);
-the constant-speed wedge force within 15 % of Zhao & Faltinsen once the wetted half-width spans
+the constant-speed wedge force within 6 % of Zhao & Faltinsen once the wetted half-width spans
 ten particles; the free-fall peak between 0.7 and 1.0 of the Wagner model, which over-predicts
 for a deadrise of 30 deg.
 """
@@ -98,7 +98,11 @@ def test_constant_speed_wedge_force_against_zhao_faltinsen(tmp_path):
     window = half_width >= 10 * dx
     coef = np.sum(s["force"][window, 1] * t[window]) / np.sum(t[window] ** 2) / (1000.0 * V**3)
     assert von_karman_force_coefficient(30) < coef < wagner_force_coefficient(30)
-    assert abs(coef / ZHAO_FALTINSEN_30DEG - 1) < 0.15, coef
+    # The force is the rate of change of an added mass that grows as c^2, so an error of half a
+    # spacing in where the wetted surface ends (c = 10 to 23 dx, 16 on average) is 2 x 0.5 / 16 =
+    # 6 % of the force. Measured -1.5 % (C = 13.89 against 14.1) at 65cd81a and with the numerics
+    # being changed; the fit averages an acoustic ripple (+32 % to -19 % over sub-windows of 4 dx).
+    assert abs(coef / ZHAO_FALTINSEN_30DEG - 1) < 0.06, coef
     assert np.allclose(s["velocity"], [0.0, -V]) and np.all(s["acceleration"] == 0.0)
 
 

@@ -2,12 +2,15 @@
 
 import math
 
+import h5py
+import numpy as np
 import pytest
 
 from sph_floating.case.loading import validate_case
 from sph_floating.cli import main
 from sph_floating.run import execute
 from sph_floating.validation import metrics
+from sph_floating.validation.references import ZHAO_FALTINSEN_30DEG
 
 from ..conftest import CASES, small_tank
 
@@ -19,12 +22,18 @@ def _base(**kw):
 
 
 def test_body_metrics_on_tiny_runs(tmp_path):
+    """The body metrics read real runs: a box released with its bottom on the surface, 0.02 s, and
+    the first 0.09 s of a prescribed wedge entry at dx = 0.02."""
     box = validate_case(_base(bodies={"box": {"shape": {"kind": "box", "width": 0.4, "height": 0.2},
                                               "density": 500.0, "position": [1.0, 0.4]}},
                               reference={"metric": "archimedes_draft"}))
     execute(box, tmp_path / "box", quiet=True, progress=False)
     res = metrics.evaluate(box, tmp_path / "box")
-    assert math.isfinite(res.error) and res.unit == "dx"
+    # Archimedes: the level rises by the displaced 0.04 m^2 over 2 m to 0.32 m, the draft is
+    # 0.1 m, so the centre settles at 0.32 m; in 0.02 s the box has fallen at most g t^2 / 2 = 2 mm
+    # from 0.4 m (measured z = 0.3992, error 1.584 dx).
+    assert res.unit == "dx" and 0.4 - 0.5 * 9.81 * 0.02**2 <= res.value <= 0.4
+    assert res.error == pytest.approx((res.value - 0.32) / 0.05, rel=1e-9)
     height = 0.3 * math.tan(math.radians(30))  # the fit window (half-width >= 10 dx) ends before the chine
     wedge = validate_case(_base(
         tank={"length": 1.0, "height": 0.8}, numerics={"dx": 0.02},
@@ -35,7 +44,19 @@ def test_body_metrics_on_tiny_runs(tmp_path):
         time={"t_end": 0.09, "output_every": 0.03}, reference={"metric": "wedge_force_zhao_faltinsen"}))
     execute(wedge, tmp_path / "wedge", quiet=True, progress=False)
     res = metrics.evaluate(wedge, tmp_path / "wedge")
-    assert math.isfinite(res.error) and 0 < res.value < 100, res
+    # the keel starts on the surface (t_entry = 0): the fit of the run's own force record
+    with h5py.File(tmp_path / "wedge" / "run.h5") as f:
+        t, fz = f["bodies/wedge/time"][:], f["bodies/wedge/force"][:, 1]
+    coef, n = metrics.wedge_force_coefficient(t, fz, 1.0, 1000.0, 30.0, 0.02)
+    assert n > 10 and res.value == pytest.approx(coef, rel=1e-12)
+    assert res.error == pytest.approx(abs(coef / ZHAO_FALTINSEN_30DEG - 1), rel=1e-12)
+    # with 10 to 15 particles across the wetted half-width the fit is coarse: measured C = 37.7
+    # (65cd81a) and 19.0 (numerics being changed) against 14.1; a factor 3 either way
+    assert ZHAO_FALTINSEN_30DEG / 3 < coef < 3 * ZHAO_FALTINSEN_30DEG, coef
+
+
+def _csv_number(text):
+    return float(text) if text else math.nan
 
 
 @pytest.mark.parametrize("case, dxs, extra", [
@@ -55,6 +76,29 @@ def test_convergence_command_writes_table_and_plot(tmp_path, capsys, case, dxs, 
     assert lines[0] == "dx,particles,steps,wall_time_s,status,value,error,observed_order"
     rows = [line.split(",") for line in lines[1:]]
     assert [float(r[0]) for r in rows] == sorted(map(float, dxs), reverse=True)
-    assert all(r[4] == "completed" and math.isfinite(float(r[6])) for r in rows)
+    assert all(r[4] == "completed" for r in rows)
+    dx, value, error, order = (np.array([_csv_number(r[k]) for r in rows]) for k in (0, 5, 6, 7))
+    assert np.all(np.isfinite(error)) and math.isnan(order[0])
+    # each order is between a run and the next coarser one, from the table's errors (CSV: 9 digits)
+    assert order[1:] == pytest.approx(metrics.observed_orders(dx, error)[1:], rel=1e-6, nan_ok=True)
+    if "reference.metric=richardson" in extra:
+        # the errors are against Richardson's extrapolation, whose order the table then shows;
+        # where the values do not converge monotonically (no order) against the finest run
+        _, p, rel = metrics.richardson(dx, value)
+        assert error == pytest.approx(rel, rel=1e-6, abs=1e-9)
+        if math.isfinite(p):
+            assert order[1:] == pytest.approx(p, rel=1e-6)
+        # the peak kinetic energy to t = 0.01 s at dx = 0.02 and 0.01 (5 and 10 particles across
+        # the column): measured 0.064 and 0.072 J/m at 65cd81a (p = 1.87), 0.0647 and 0.0642 with
+        # the numerics being changed; within 25 %
+        assert abs(value[1] / value[2] - 1) < 0.25, value
+    if case == "dam_break.yaml" and not extra:
+        # at t = 0.01 s (T = 0.14) the surge front has moved about 1 % of the column width: it is
+        # found within one spacing of the start (measured front / a = 0.910 and 0.963)
+        assert np.all(np.abs(value - 1.0) < dx / 0.1), value
+    if case == "still_water.yaml":
+        # relative L2 error of the hydrostatic pressure with 6 and 10 particles across the depth,
+        # in the acoustic start-up: measured 3.0 % and 3.9 %; twice that
+        assert np.all(error < 0.08), error
     assert all((out / f"dx-{float(d):g}" / "summary.json").exists() for d in dxs)
     assert not any((out / f"dx-{float(d):g}" / "vtu").exists() for d in dxs)

@@ -1,4 +1,4 @@
-"""Hydrostatic tank: pressure rho0 g (H - z), water at rest, mass conserved, density within 1 %.
+"""Hydrostatic tank: pressure rho0 g (H - z), water at rest, volume conserved, density within 1 %.
 
 At dx = H / 30 the particle pressure carries acoustic noise of a few percent of rho0 g H
 (the known weakness of the scheme); the bottom pressure averaged over the bottom rows and
@@ -21,7 +21,7 @@ def test_hydrostatic_tank(tmp_path):
         p = f["particles/fluid/p"][-1]
         v = f["particles/fluid/v"][-1]
         rho = f["particles/fluid/rho"][-1]
-        masses_ok = f["particles/fluid/x"].shape[1] == summary["fluid_particles"]
+        rho_start = f["particles/fluid/rho"][0]
     p_ref = rho0 * g * (H - x[:, 1])
     bottom = x[:, 1] < 2 * dx
     assert abs(p[bottom].mean() / p_ref[bottom].mean() - 1) < 0.03
@@ -31,4 +31,9 @@ def test_hydrostatic_tank(tmp_path):
     assert np.sqrt(np.mean((prof - prof_ref) ** 2)) / (rho0 * g * H) < 0.03
     assert np.hypot(*v.T).max() < 0.05 * np.sqrt(g * H)
     assert np.abs(rho / rho0 - 1).max() < 0.01
-    assert masses_ok and np.all(x[:, 1] > 0) and np.all((x[:, 0] > 0) & (x[:, 0] < 0.5))
+    assert len(x) == round(0.5 * H / dx**2)  # the block, one particle per dx^2, none added or lost
+    assert np.all(np.isfinite(x)) and np.all(x[:, 1] > 0) and np.all((x[:, 0] > 0) & (x[:, 0] < 0.5))
+    # The water's volume, sum m / rho (equal masses), keeps its start value (the hydrostatic
+    # density puts it g H / (2 c0^2) = 0.25 % below L H) within 0.1 %, a mean surface drop of
+    # 0.03 dx. Measured: 3e-6 at 65cd81a; 1.3e-4 with a numerics change in progress.
+    assert abs(np.sum(1 / rho) / np.sum(1 / rho_start) - 1) < 1e-3
