@@ -28,7 +28,7 @@ def test_archimedes_height_of_a_box_and_a_wedge():
     shape = c.bodies["box"].shape
     draft = 500.0 * 0.4 * 0.2 / (1000.0 * 0.4)
     level = 0.3 + 0.4 * draft / 2.0
-    # tests/test_bodies.py: z_cg = h0 + A_sub / L - d + H / 2
+    # tests/cases/test_bodies.py: z_cg = h0 + A_sub / L - d + H / 2
     assert metrics.archimedes_cg_height(shape, 0.0, 40.0, 1000.0, level) == pytest.approx(level - draft + 0.1)
     wedge = validate_case(_base(bodies={"w": {"shape": {"kind": "wedge", "deadrise_deg": 45.0, "breadth": 0.6},
                                               "mass": 10.0, "position": [1.0, 0.5]}})).bodies["w"].shape
