@@ -9,7 +9,7 @@ import numpy as np
 
 from .case.models import Case
 from .errors import CaseError
-from .geometry import Solid, boundary_layers, distance_to_solid_surface, lattice
+from .geometry import distance_to_solid_surface, lattice
 
 FLUID, BOUNDARY = 0, 1
 
@@ -153,10 +153,11 @@ def build_scene(case: Case) -> Scene:
         top_of.append(np.full(len(pts), blk.z[1]))
     xf = np.concatenate(fluid_parts)
     surface_z = np.concatenate(top_of)
-    solids = [_world_solid(body, body.initial_state()[0]) for body in bodies]
-    beach_solid = beach_polygon(case) if case.beach is not None else None
-    if beach_solid is not None:
-        solids.append(beach_solid)
+    solids = [body.world_solid(body.initial_state()[0]) for body in bodies]
+    if case.beach is not None:
+        from .components.beach import beach_particles, beach_polygon
+
+        solids.append(beach_polygon(case))
     if solids:
         keep = np.ones(len(xf), bool)
         for k, solid in enumerate(solids):
@@ -181,10 +182,8 @@ def build_scene(case: Case) -> Scene:
     x_parts = [xf, walls]
     cursor = n_fluid + len(walls)
     static = []
-    if beach_solid is not None:
-        L = case.tank.length
-        static.append(("beach", boundary_layers(beach_solid, dx, n_layers,
-                                                lambda p: (p[:, 1] > 0.0) & (p[:, 0] < L))))
+    if case.beach is not None:
+        static.append(("beach", beach_particles(case, dx, n_layers)))
     wavemaker = None
     if case.wavemaker is not None:
         from .components.waves import Piston, wave_target
@@ -232,29 +231,3 @@ def build_scene(case: Case) -> Scene:
     upper = (case.tank.length + margin, top)
     return Scene(case, dx, h, rho0, c0, b, g, speed, x, v, rho, m, wall_acc, n_fluid, groups,
                  lower, upper, bodies, warnings, wavemaker)
-
-
-def beach_polygon(case: Case) -> Solid:
-    """The beach as a solid: (x_start, 0) up the slope to the right wall, down to the bottom."""
-    L, x0 = case.tank.length, case.beach.x_start
-    top = min((L - x0) * case.beach.slope, case.tank.height)
-    x_top = x0 + top / case.beach.slope
-    pts = [[x0, 0.0], [L, 0.0], [L, top]] + ([[x_top, top]] if x_top < L - 1e-12 else [])
-    return Solid((np.array(pts, float),))
-
-
-def beach_faces(case: Case) -> tuple[np.ndarray, np.ndarray]:
-    """Starts and ends of the beach's edges that face the water: the slope and, where the tank
-    height cuts it, the flat top (beach_polygon's edges after the bottom and the right wall)."""
-    poly = beach_polygon(case).pieces[0]
-    return poly[2:], np.roll(poly, -1, axis=0)[2:]
-
-
-def _world_solid(body, q) -> Solid:
-    from .components.body import body_solid
-
-    pieces = []
-    for piece in body_solid(body.spec).pieces:
-        pos, _, _ = body.kinematics(piece - body.props.cog_shape, q, np.zeros(3), np.zeros(3))
-        pieces.append(pos)
-    return Solid(tuple(pieces))
