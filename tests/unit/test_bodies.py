@@ -67,13 +67,14 @@ def test_fluid_inside_a_body_is_reported_with_its_depth():
                            "position": [1.0, 0.3], "motion": "fixed"}})
     scene = build_scene(c)
     sim = Simulation(scene)
-    diagnostics = Diagnostics(scene, logging.getLogger("test"))
-    diagnostics._fluid_in_bodies(sim, "at t = 0")
-    assert diagnostics.fluid_in_bodies == {}  # the build leaves the box clear of fluid
+    diagnostics = Diagnostics(scene, logging.getLogger("test"), sim.components)
+    bodies = sim.component("bodies")
+    bodies.check_fluid_inside(sim, diagnostics, "at t = 0")
+    assert bodies.summary()["fluid_in_bodies"] == {}  # the build leaves the box clear of fluid
     top = 0.3 + 0.1
     sim.system.x[0] = [1.05, top - 0.3 * scene.dx]
-    diagnostics._fluid_in_bodies(sim, "at t = 0")
-    seen = diagnostics.fluid_in_bodies["b"]
+    bodies.check_fluid_inside(sim, diagnostics, "at t = 0")
+    seen = bodies.summary()["fluid_in_bodies"]["b"]
     assert seen["checks_with_fluid_inside"] == 1
     assert seen["max_depth_over_dx"] == pytest.approx(0.3, abs=1e-9)
     assert diagnostics.flagged[0] and "0.30 dx below its surface" in diagnostics.warnings[0]

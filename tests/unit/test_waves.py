@@ -43,12 +43,13 @@ def test_fluid_inside_the_beach_is_found_at_its_depth():
             "beach": {"x_start": 0.5, "slope": 0.25}, "time": {"t_end": 0.02, "output_every": 0.01}}
     scene = build_scene(validate_case(data))
     sim = Simulation(scene)
-    diagnostics = Diagnostics(scene, logging.getLogger("test"))
-    diagnostics._fluid_in_beach(sim, "at t = 0")
-    assert diagnostics.fluid_in_beach == {"checks_with_fluid_inside": 0, "max_depth_over_dx": 0.0}
+    diagnostics = Diagnostics(scene, logging.getLogger("test"), sim.components)
+    beach = sim.component("beach")
+    beach.check_fluid_inside(sim, diagnostics, "at t = 0")
+    assert beach.summary()["fluid_in_beach"] == {"checks_with_fluid_inside": 0, "max_depth_over_dx": 0.0}
     normal = np.array([-0.25, 1.0]) / math.hypot(0.25, 1.0)  # out of the slope z = 0.25 (x - 0.5)
     sim.system.x[0] = np.array([0.8, 0.075]) - 0.4 * scene.dx * normal
-    diagnostics._fluid_in_beach(sim, "at t = 0")
-    assert diagnostics.fluid_in_beach["checks_with_fluid_inside"] == 1
-    assert diagnostics.fluid_in_beach["max_depth_over_dx"] == pytest.approx(0.4, abs=1e-9)
+    beach.check_fluid_inside(sim, diagnostics, "at t = 0")
+    assert beach.summary()["fluid_in_beach"]["checks_with_fluid_inside"] == 1
+    assert beach.summary()["fluid_in_beach"]["max_depth_over_dx"] == pytest.approx(0.4, abs=1e-9)
     assert diagnostics.flagged[0] and "0.40 dx below its surface" in diagnostics.warnings[0]
