@@ -1,15 +1,22 @@
-"""A finished (or interrupted) run directory read into numpy arrays."""
+"""A run directory read into numpy arrays: finished, interrupted, killed, or still running (its
+run.h5 can be read between the run's writes, see sph_floating.io.record)."""
 
 from __future__ import annotations
 
 import json
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import h5py
 import numpy as np
+import yaml
 
 from ..errors import UsageError
+
+# a read that meets a write in progress is tried again, waiting 0.1 s, 0.2 s, ...
+READ_TRIES = 5
+RETRY_WAIT_S = 0.1
 
 
 @dataclass
@@ -37,28 +44,70 @@ def h5_path(run_dir: Path) -> Path:
     return path
 
 
+def _tried(path: Path, action):
+    """action(), tried again while it fails as a read meeting a running run's write would."""
+    for attempt in range(READ_TRIES):
+        try:
+            return action()
+        except OSError as exc:  # a running run in the middle of a write, or a damaged file
+            error = exc
+            if attempt + 1 < READ_TRIES:
+                time.sleep(RETRY_WAIT_S * (attempt + 1))
+    raise UsageError(f"{path}: cannot be read ({error})") from None
+
+
+def _open(path: Path) -> h5py.File:
+    # no file lock: a run writes without one, and a reader must not hold it up
+    return h5py.File(path, "r", locking=False)
+
+
 def open_record(run_dir: Path) -> h5py.File:
+    """run.h5 opened for reading, also while its run is still writing it."""
     path = h5_path(run_dir)
-    try:
-        return h5py.File(path, "r")
-    except OSError as exc:  # a run still writing it holds it open, or the file is damaged
-        raise UsageError(f"{path}: cannot be read ({exc}); is the run still going?") from None
+    return _tried(path, lambda: _open(path))
+
+
+def read_record(run_dir: Path, read):
+    """read(f) on run.h5, the whole read tried again if it meets a write of a running run."""
+    path = h5_path(run_dir)
+
+    def once():
+        with _open(path) as f:
+            return read(f)
+
+    return _tried(path, once)
+
+
+def _rows(g: h5py.Group) -> dict[str, np.ndarray]:
+    """A group's series, as many rows as its `time` has: a running run writes `time` last."""
+    n = g["time"].shape[0] if "time" in g else None
+    return {k: g[k][:n] for k in g if isinstance(g[k], h5py.Dataset)}
 
 
 def _groups(f: h5py.File, root: str) -> dict[str, dict[str, np.ndarray]]:
     if root not in f:
         return {}
-    return {name: {k: g[k][:] for k in g} for name, g in f[root].items() if isinstance(g, h5py.Group)}
+    return {name: _rows(g) for name, g in f[root].items() if isinstance(g, h5py.Group)}
+
+
+def _case_dx(f: h5py.File) -> float | None:
+    """numerics.dx of the recorded case: a run still going has no summary yet."""
+    try:
+        return float(yaml.safe_load(f["case"][()])["numerics"]["dx"])
+    except (KeyError, TypeError, ValueError, yaml.YAMLError):
+        return None
 
 
 def load_run(run_dir: Path) -> Run:
+    """A run directory read into arrays: finished, interrupted, killed or still running."""
     run_dir = Path(run_dir)
-    with open_record(run_dir) as f:
-        series = {k: f["series"][k][:] for k in f["series"]} if "series" in f else {}
-        bodies = _groups(f, "bodies")
-        gauges = _groups(f, "gauges")
-        times = f["snapshots/time"][:] if "snapshots/time" in f else np.zeros(0)
-        dx = float(f.attrs["stats_dx"]) if "stats_dx" in f.attrs else None
+
+    def read(f):
+        return (_rows(f["series"]) if "series" in f else {}, _groups(f, "bodies"), _groups(f, "gauges"),
+                f["snapshots/time"][:] if "snapshots/time" in f else np.zeros(0),
+                float(f.attrs["stats_dx"]) if "stats_dx" in f.attrs else _case_dx(f))
+
+    series, bodies, gauges, times, dx = read_record(run_dir, read)
     summary_path = run_dir / "summary.json"
     summary = json.loads(summary_path.read_text()) if summary_path.is_file() else {}
     dx = summary.get("dx", dx)
