@@ -14,6 +14,7 @@ import numpy as np
 
 from sph_floating.case.loading import validate_case
 from sph_floating.run import execute
+from sph_floating.studies import regression
 from sph_floating.validation.references import (
     ZHAO_FALTINSEN_30DEG, moving_average, von_karman_force_coefficient, wagner_force_coefficient,
     wagner_free_fall,
@@ -108,14 +109,9 @@ def test_constant_speed_wedge_force_against_zhao_faltinsen(tmp_path):
 
 def test_body_free_run_is_unchanged_bit_for_bit():
     """A case without bodies gives the stored reference exactly (scripts/make_reference.py)."""
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("make_reference", ROOT / "scripts" / "make_reference.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
     threads = numba.get_num_threads()
     try:
-        got = mod.run_reference()
+        got = regression.run_reference(ROOT / "cases" / "dam_break.yaml")
     finally:
         numba.set_num_threads(threads)
     ref = np.load(ROOT / "tests" / "data" / "dam_break_reference.npz")

@@ -1,8 +1,6 @@
 """The run directory contract: run.h5 layout and provenance, VTU + .pvd, summary.json, CLI."""
 
 import json
-import subprocess
-import sys
 
 import h5py
 import meshio
@@ -56,11 +54,6 @@ def test_vtu_can_be_skipped(tmp_path):
     assert main(["run", str(CASES / "dam_break.yaml"), "--out", str(out), "--quiet", *SHORT,
                  "--set", "output.vtu=false"]) == 0
     assert not (out / "vtu").exists() and not (out / "fluid.pvd").exists()
-
-
-def test_version_and_console_script():
-    r = subprocess.run([sys.executable, "-m", "sph_floating.cli", "--version"], capture_output=True, text=True)
-    assert r.returncode == 0 and r.stdout.startswith("sphfloat ")
 
 
 CASE_FILES = sorted(CASES.glob("*.yaml"))

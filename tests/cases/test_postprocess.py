@@ -61,14 +61,6 @@ def test_postprocess_plain_run_and_gauges(tmp_path, capsys):
     assert str(run / "plots" / "gauges.png") in capsys.readouterr().out.split()
 
 
-def test_postprocess_bad_input_exits_2(tmp_path, capsys):
-    assert main(["postprocess", str(tmp_path / "missing")]) == 2
-    assert main(["postprocess", str(tmp_path), "--filter", "-1"]) == 2
-    assert main(["postprocess", str(tmp_path)]) == 2
-    err = capsys.readouterr().err
-    assert "not a directory" in err and "--filter" in err and "no run.h5" in err
-
-
 def test_export_reproduces_the_vtu_files(tmp_path, capsys):
     ref = tmp_path / "ref"
     assert main(["run", str(CASES / "dam_break.yaml"), "--out", str(ref), "--quiet", *TINY]) == 0

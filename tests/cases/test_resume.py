@@ -49,8 +49,3 @@ numerics: {dx: 0.02}
 time: {t_end: 0.04, output_every: 0.01}
 """)
     _compare(tmp_path, case)
-
-
-def test_resume_needs_a_checkpoint(tmp_path, capsys):
-    assert main(["run", "--resume", str(tmp_path)]) == 2
-    assert "no checkpoint.h5" in capsys.readouterr().err

@@ -1,16 +1,9 @@
 """The stiff and extreme suite: each case runs stably or is stopped/warned with the expected cause."""
 
-import importlib.util
-
 import pytest
 
-from sph_floating.validation.stability import SUITE
-
-from ..conftest import ROOT
-
-spec = importlib.util.spec_from_file_location("stability", ROOT / "scripts" / "stability.py")
-stability = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(stability)
+from sph_floating.studies import stability
+from sph_floating.studies.stability import SUITE
 
 
 @pytest.mark.parametrize("name", list(SUITE))

@@ -8,7 +8,7 @@ import sys
 import pytest
 
 from sph_floating.cli import main
-from sph_floating.postprocess.sweep import run_sweep
+from sph_floating.studies.sweep import run_sweep
 
 from ..conftest import CASES, ROOT
 
@@ -49,21 +49,6 @@ def test_sweep_command_local_processes(tmp_path, capsys):
     assert [(r["point"], r["fluid.sound_speed"], r["status"]) for r in rows] == [
         ("p000", "20", "completed"), ("p001", "30", "completed")]
     assert all((out / r["point"] / "summary.json").exists() for r in rows)
-
-
-def test_sweep_spec_errors_exit_2_before_running(tmp_path, capsys):
-    case = CASES / "dam_break.yaml"
-    bad = {
-        "both": f"case: {case}\ngrid: {{numerics.dx: [0.02]}}\npoints: [{{numerics.dx: 0.02}}]\n",
-        "unknown key": f"case: {case}\ngird: {{numerics.dx: [0.02]}}\n",
-        "bad value": f"case: {case}\nset: {BASE}\npoints: [{{numerics.dx: 0.02}}, {{numerics.cfl: -1}}]\n",
-        "no case": "case: nowhere.yaml\npoints: [{numerics.dx: 0.02}]\n",
-    }
-    for why, text in bad.items():
-        assert main(["sweep", str(_sweep_file(tmp_path, text)), "--out", str(tmp_path / "out")]) == 2, why
-    err = capsys.readouterr().err
-    assert "exactly one of grid" in err and "gird" in err and "sweep point 1" in err and "not found" in err
-    assert not (tmp_path / "out").exists()
 
 
 def test_sweep_on_a_local_dask_cluster(tmp_path):

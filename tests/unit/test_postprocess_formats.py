@@ -2,10 +2,10 @@
 
 import pytest
 
-from sph_floating.cli import UsageError
+from sph_floating.errors import UsageError
 from sph_floating.postprocess.compare import read_compare
-from sph_floating.postprocess.sweep import flatten
-from sph_floating.run import BODY_FIELDS, BODY_UNITS
+from sph_floating.studies.sweep import flatten
+from sph_floating.components.bodies import CSV_FIELDS, CSV_UNITS
 
 
 def test_compare_format(tmp_path):
@@ -19,8 +19,8 @@ def test_compare_format(tmp_path):
     assert cols[("alpha", "box")].time.tolist() == [0.1, 0.2]
     assert cmp.find("alpha", "box") and not cmp.find("alpha", "other") and cmp.find("az", "any")
     # a run's own body CSV is a compare file
-    f.write_text(",".join(f"{n} [{u}]" for n, u in zip(BODY_FIELDS, BODY_UNITS)) + "\n" + ",".join(["0"] * 13) + "\n")
-    assert [c.quantity for c in read_compare(f).columns] == list(BODY_FIELDS[1:])
+    f.write_text(",".join(f"{n} [{u}]" for n, u in zip(CSV_FIELDS, CSV_UNITS)) + "\n" + ",".join(["0"] * 13) + "\n")
+    assert [c.quantity for c in read_compare(f).columns] == list(CSV_FIELDS[1:])
     for text, msg in (("t,speed\n0,1\n", "unknown quantity 'speed'"), ("t,az\n", "at least one data line"),
                       ("t,az\n0,x\n", "line 2: 'x' is not a number")):
         f.write_text(text)
