@@ -2,10 +2,10 @@
 
 import pytest
 
+from sph_floating.components.bodies import CSV_FIELDS, CSV_UNITS
 from sph_floating.errors import UsageError
 from sph_floating.postprocess.compare import read_compare
 from sph_floating.studies.sweep import flatten
-from sph_floating.components.bodies import CSV_FIELDS, CSV_UNITS
 
 
 def test_compare_format(tmp_path):
