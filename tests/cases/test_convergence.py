@@ -50,8 +50,9 @@ def test_body_metrics_on_tiny_runs(tmp_path):
     coef, n = metrics.wedge_force_coefficient(t, fz, 1.0, 1000.0, 30.0, 0.02)
     assert n > 10 and res.value == pytest.approx(coef, rel=1e-12)
     assert res.error == pytest.approx(abs(coef / ZHAO_FALTINSEN_30DEG - 1), rel=1e-12)
-    # with 10 to 15 particles across the wetted half-width the fit is coarse: measured C = 37.7
-    # (65cd81a) and 19.0 (numerics being changed) against 14.1; a factor 3 either way
+    # the fit spans a wetted half-width of 10 to 12 particles, right after the acoustic start-up:
+    # coarse, measured C = 37.7 (65cd81a) and 19.0 (numerics being changed) against 14.1, so only
+    # a factor 3 either way (the 5 mm test in cases/test_bodies.py holds the coefficient to 6 %)
     assert ZHAO_FALTINSEN_30DEG / 3 < coef < 3 * ZHAO_FALTINSEN_30DEG, coef
 
 
