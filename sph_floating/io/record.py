@@ -55,7 +55,7 @@ class RunRecord:
             a["version"] = __version__
             a["format_version"] = FORMAT_VERSION
             a["case_sha256"] = hashlib.sha256(case_yaml.encode()).hexdigest()
-            a["created_utc"] = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+            a["created_utc"] = datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds")
             a["numpy"] = np.__version__
             a["numba"] = numba.__version__
             a["python"] = platform.python_version()
@@ -103,7 +103,7 @@ class RunRecord:
         return self._open()
 
     @classmethod
-    def reopen(cls, path, t_resume: float) -> "RunRecord":
+    def reopen(cls, path, t_resume: float) -> RunRecord:
         """Open an existing record to continue it, dropping whatever was written after t_resume."""
         self = cls.__new__(cls)
         self.path = Path(path)

@@ -24,9 +24,13 @@ def export_vtu(run_dir: Path) -> list[Path]:
     for i, t in enumerate(times):
         # one snapshot per read: the whole record may not fit in memory, and a short read of a
         # growing file sees it consistent
-        fields = read_record(run_dir, lambda f: {g: {k: f["particles"][g][k][i] for k in FIELDS} for g in groups})
+        fields = read_record(run_dir, lambda f, i=i: _snapshot(f, groups, i))
         series.write(float(t), fields)
     return [run_dir / f"{g}.pvd" for g in groups]
+
+
+def _snapshot(f, groups: list[str], i: int) -> dict[str, dict]:
+    return {g: {k: f["particles"][g][k][i] for k in FIELDS} for g in groups}
 
 
 def _remove_stale(vtu_dir: Path, groups: list[str], n_snapshots: int) -> None:
