@@ -15,7 +15,8 @@ import pytest
 from sph_floating.cli import main
 from sph_floating.postprocess.rundata import load_run
 
-SPHFLOAT = Path(sys.executable).with_name("sphfloat")
+_SCRIPT = Path(sys.executable).with_name("sphfloat")  # the console script of this environment
+SPHFLOAT = [str(_SCRIPT)] if _SCRIPT.exists() else [sys.executable, "-c", "from sph_floating.cli import main; raise SystemExit(main())"]
 OUTPUT_EVERY = 0.01
 # a floating box and two gauges, so that every kind of series grows while the run goes on;
 # about 400 particles: some 0.1 s of simulated time per wall-clock second on one core
@@ -42,7 +43,7 @@ def case_file(tmp_path) -> Path:
 
 def _start(case_file: Path, run_dir: Path, *overrides: str) -> subprocess.Popen:
     sets = [a for o in overrides for a in ("--set", o)]
-    return subprocess.Popen([str(SPHFLOAT), "run", str(case_file), "--out", str(run_dir), "--quiet", *sets],
+    return subprocess.Popen([*SPHFLOAT, "run", str(case_file), "--out", str(run_dir), "--quiet", *sets],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
