@@ -203,11 +203,11 @@ def execute(case: Case, run_dir: Path | None = None, quiet: bool = False, progre
     schedules = {"snapshots": snapshots, **{r.name: r.schedule for r in recorders if isinstance(r.schedule, TimeInterval)}}
     if resume:
         record = _restore(run_dir, sim, schedules, series, diagnostics)
-        record.f["case"][()] = case_yaml
+        record.set_case(case_yaml)
         log.info(f"resumed at t = {sim.t:.6g} s, step {sim.step}")
     else:
         record = RunRecord(run_dir / "run.h5", case_yaml, [(g.name, g.size) for g in scene.groups])
-    vtu = VTUSeries(run_dir, [g.name for g in scene.groups], record.f["snapshots/time"][:]) if case.output.vtu else None
+    vtu = VTUSeries(run_dir, [g.name for g in scene.groups], record.snapshot_times()) if case.output.vtu else None
     out = RunOutputs(run_dir, record, vtu, recorders, schedules, series, diagnostics)
     if resume:
         out.last_snapshot = sim.step
