@@ -90,7 +90,8 @@ def main() -> None:
                 rows.append(row)
                 print(json.dumps(row), file=sys.stderr)
     print(f"compile time: cold {cold:.1f} s, cached {warm:.1f} s")
-    head = ("particles", "threads", "steps", "loop [s]", "particle-steps/s", "particle-RHS/s", "sim s / wall s", "peak B/particle")
+    head = ("particles", "threads", "steps", "loop [s]", "particle-steps/s", "particle-RHS/s", "sim s / wall s",
+            "peak B/particle")
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
     for r in rows:
@@ -99,7 +100,8 @@ def main() -> None:
     by = {(r["particles"], r["threads"]): r for r in rows}
     for n in sorted({r["particles"] for r in rows}):
         if (n, 1) in by and (n, 2) in by:
-            print(f"{n} particles: 2-thread speed-up {by[(n, 2)]['particle_steps_per_s'] / by[(n, 1)]['particle_steps_per_s']:.2f}")
+            speed_up = by[(n, 2)]["particle_steps_per_s"] / by[(n, 1)]["particle_steps_per_s"]
+            print(f"{n} particles: 2-thread speed-up {speed_up:.2f}")
     if args.json:
         args.json.write_text(json.dumps(rows, indent=2))
 

@@ -38,8 +38,9 @@ def main():
                 if "still" in name:
                     ok = ok and s["max_mach"] * s["sound_speed"] < 0.05 * math.sqrt(9.81 * 0.3)
                 drift = "-" if s["energy_drift"] is None else f"{s['energy_drift']:+.1e}"
-                print(f"| {name} | {cfl} | {'stable' if ok else 'UNSTABLE: ' + s['exit_reason'][:60]} | "
-                      f"{s['max_mach']:.3f} | {s['max_density_deviation']:.2%} | {drift} | {s['steps']} | {s['wall_time_s']:.1f} |")
+                verdict = "stable" if ok else "UNSTABLE: " + s["exit_reason"][:60]
+                print(f"| {name} | {cfl} | {verdict} | {s['max_mach']:.3f} | {s['max_density_deviation']:.2%} | {drift} | "
+                      f"{s['steps']} | {s['wall_time_s']:.1f} |")
 
 
 if __name__ == "__main__":

@@ -96,13 +96,15 @@ def main() -> None:
     ap.add_argument("--kernel", choices=["cubic_spline", "wendland_c2"], default="wendland_c2", help="numerics.kernel")
     ap.add_argument("--out", default="runs/standing")
     args = ap.parse_args()
-    print("| kernel | dx [m] | h/dx | c0 [m/s] | alpha | delta-SPH | linear T [s] | SPH T [s] | error | decay per period | max abs(eta) / a |")
+    print("| kernel | dx [m] | h/dx | c0 [m/s] | alpha | delta-SPH | linear T [s] | SPH T [s] | error | decay per period "
+          "| max abs(eta) / a |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     diffusion = f"{args.diffusion_form} {args.delta:g}" if args.delta else "none"
     for dx in args.dx:
         lin, sph, decay, peak = standing_wave_period(dx, args.h_over_dx, f"{args.out}-dx{dx:g}", args.sound_speed,
                                               args.diffusion_form, args.alpha, args.delta or None, args.kernel)
-        print(f"| {args.kernel} | {dx:g} | {args.h_over_dx:g} | {args.sound_speed:g} | {args.alpha:g} | {diffusion} | {lin:.4f} | {sph:.4f} | {sph / lin - 1:+.2%} | {decay:.1%} | {peak:.3f} |")
+        print(f"| {args.kernel} | {dx:g} | {args.h_over_dx:g} | {args.sound_speed:g} | {args.alpha:g} | {diffusion} | "
+              f"{lin:.4f} | {sph:.4f} | {sph / lin - 1:+.2%} | {decay:.1%} | {peak:.3f} |")
 
 
 if __name__ == "__main__":

@@ -24,7 +24,7 @@ class Solid:
             inside |= points_in_polygon(pts, poly)
         return inside
 
-    def translated(self, offset) -> "Solid":
+    def translated(self, offset) -> Solid:
         return Solid(tuple(p - np.asarray(offset) for p in self.pieces))
 
 

@@ -87,8 +87,8 @@ class Progress:
         if enabled:
             from rich.progress import BarColumn, Progress as RichProgress, TextColumn, TimeRemainingColumn
 
-            self.bar = RichProgress(TextColumn("[bold]t = {task.fields[t]:.4f} s"), BarColumn(),
-                                    TextColumn("step {task.fields[step]}  dt {task.fields[dt]:.2e}  {task.fields[rate]:.0f} steps/s"),
+            step_column = TextColumn("step {task.fields[step]}  dt {task.fields[dt]:.2e}  {task.fields[rate]:.0f} steps/s")
+            self.bar = RichProgress(TextColumn("[bold]t = {task.fields[t]:.4f} s"), BarColumn(), step_column,
                                     TimeRemainingColumn(), transient=True)
             self.task = self.bar.add_task("run", total=t_end - t0, t=t0, step=0, dt=0.0, rate=0.0)
             self.bar.start()

@@ -88,7 +88,8 @@ def format_validation_error(exc: ValidationError) -> str:
 
 def _is_union_tag(p) -> bool:
     # pydantic inserts the tag of a discriminated union or the branch of a Union into the path
-    return isinstance(p, str) and (p in ("wedge", "box", "pierced_box", "polygon") or p.startswith(("float", "literal[", "constrained-float")))
+    return isinstance(p, str) and (p in ("wedge", "box", "pierced_box", "polygon")
+                                   or p.startswith(("float", "literal[", "constrained-float")))
 
 
 def load_case_data(path: str | Path) -> dict:

@@ -95,7 +95,7 @@ class RigidBody:
     stop: int = 0
 
     @classmethod
-    def build(cls, name: str, spec: Body, dx: float, n_layers: int) -> "RigidBody":
+    def build(cls, name: str, spec: Body, dx: float, n_layers: int) -> RigidBody:
         props = mass_properties(spec)
         solid = body_solid(spec).translated(props.cog_shape)
         particles = boundary_layers(solid, dx, n_layers)

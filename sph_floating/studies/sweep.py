@@ -178,7 +178,8 @@ def _warn_oversubscription(workers: int) -> None:
               f"NUMBA_NUM_THREADS={max(1, cores // workers)} for this sweep", file=sys.stderr)
 
 
-def run_sweep(sweep_file: Path, out: Path | None = None, scheduler: str | None = None, workers: int = 1) -> tuple[list[dict], Path]:
+def run_sweep(sweep_file: Path, out: Path | None = None, scheduler: str | None = None,
+              workers: int = 1) -> tuple[list[dict], Path]:
     if workers < 1:
         raise UsageError(f"--workers: {workers} is not a positive number of processes")
     points, cases, out = prepare(sweep_file, out)

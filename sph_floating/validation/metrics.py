@@ -100,7 +100,10 @@ def _order(h: np.ndarray, ratio: float) -> float:
     r21, r32 = h[1] / h[0], h[2] / h[1]
     if abs(r21 / r32 - 1) < 1e-6:
         return math.log(ratio) / math.log(r21)
-    f = lambda p: (h[2] ** p - h[1] ** p) / (h[1] ** p - h[0] ** p) - ratio  # increasing in p
+
+    def f(p: float) -> float:  # increasing in p
+        return (h[2] ** p - h[1] ** p) / (h[1] ** p - h[0] ** p) - ratio
+
     lo, hi = 0.01, 20.0
     if f(lo) > 0 or f(hi) < 0:
         return math.nan
@@ -238,7 +241,8 @@ def evaluate(case: Case, run_dir: Path) -> MetricResult:
         if ref.metric == "martin_moyce_front":
             return _martin_moyce(case, f)
         if ref.metric == "biesel_wave_height":
-            return biesel_wave_height_error(case, {n: (f[f"gauges/{n}/time"][:], f[f"gauges/{n}/eta"][:]) for n in _elevation_gauges(case)})
+            series = {n: (f[f"gauges/{n}/time"][:], f[f"gauges/{n}/eta"][:]) for n in _elevation_gauges(case)}
+            return biesel_wave_height_error(case, series)
         name, body = _single_body(case, ref.metric)
         s = {k: f[f"bodies/{name}/{k}"][:] for k in ("time", "position", "force")}
     if ref.metric == "archimedes_draft":

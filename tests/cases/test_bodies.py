@@ -16,7 +16,10 @@ from sph_floating.case.loading import validate_case
 from sph_floating.run import execute
 from sph_floating.studies import regression
 from sph_floating.validation.references import (
-    ZHAO_FALTINSEN_30DEG, moving_average, von_karman_force_coefficient, wagner_force_coefficient,
+    ZHAO_FALTINSEN_30DEG,
+    moving_average,
+    von_karman_force_coefficient,
+    wagner_force_coefficient,
     wagner_free_fall,
 )
 

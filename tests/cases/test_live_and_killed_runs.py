@@ -16,7 +16,8 @@ from sph_floating.cli import main
 from sph_floating.postprocess.rundata import load_run
 
 _SCRIPT = Path(sys.executable).with_name("sphfloat")  # the console script of this environment
-SPHFLOAT = [str(_SCRIPT)] if _SCRIPT.exists() else [sys.executable, "-c", "from sph_floating.cli import main; raise SystemExit(main())"]
+_VIA_INTERPRETER = [sys.executable, "-c", "from sph_floating.cli import main; raise SystemExit(main())"]
+SPHFLOAT = [str(_SCRIPT)] if _SCRIPT.exists() else _VIA_INTERPRETER
 OUTPUT_EVERY = 0.01
 # a floating box and two gauges, so that every kind of series grows while the run goes on;
 # about 400 particles: some 0.1 s of simulated time per wall-clock second on one core

@@ -76,8 +76,9 @@ def test_hostile_values_in_case_files(tmp_path, capsys, path, value):
 
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(path=st.sampled_from([".".join(map(str, p)) for p in PATHS if p] + ["nope", "numerics..dx", "", "=", "a.b.c.d"]),
-       raw=st.one_of(st.text(max_size=30), st.sampled_from(["nan", ".nan", "-.inf", "1e999", "[", "{a: 1", "!!python/object:os.system ls",
-                                                           "*a", "&a [1]", "1e-9", "-5", "[1, 2, 3]"])))
+       raw=st.one_of(st.text(max_size=30),
+                     st.sampled_from(["nan", ".nan", "-.inf", "1e999", "[", "{a: 1", "!!python/object:os.system ls",
+                                      "*a", "&a [1]", "1e-9", "-5", "[1, 2, 3]"])))
 def test_hostile_set_values(tmp_path, capsys, path, raw):
     f = tmp_path / "case.yaml"
     f.write_text(yaml.safe_dump(VALID))

@@ -6,8 +6,13 @@ import numpy as np
 import pytest
 
 from sph_floating.components.waves import biesel_height_over_stroke, wavenumber, wavenumbers
-from sph_floating.validation.waves import (goda_suzuki, harmonic, linear_piston_elevation, stokes_wavenumber,
-                                           wavenumber_from_phases)
+from sph_floating.validation.waves import (
+    goda_suzuki,
+    harmonic,
+    linear_piston_elevation,
+    stokes_wavenumber,
+    wavenumber_from_phases,
+)
 
 
 def test_dispersion_and_biesel_limits():
