@@ -3,6 +3,7 @@ simulations live in sph_floating.studies).
 
 rundata      read run.h5 (+ summary.json) into arrays
 compare      reference data files for `sphfloat postprocess --compare`
+overlays     the references a run's case declares (wedge free fall, waves, box angle, hydrostatics)
 figures      matplotlib figures (Agg, no display needed)
 export       VTU + .pvd regenerated from run.h5
 """
