@@ -34,6 +34,6 @@ gauges:
   probes:
     upstream: {x: 1.5}
     before_box: {x: 2.9}
-numerics: {dx: 0.02, h_over_dx: 1.3, viscosity_alpha: 0.02, density_diffusion: 0.1}
+numerics: {dx: 0.02, density_diffusion: {delta: 0.1, form: hydrostatic}}
 time: {t_end: 11.0, output_every: 0.05}
 output: {vtu: true}

@@ -11,7 +11,7 @@ fluid:
   sound_speed: auto
   blocks:
     - {x: [0.0, 0.1], z: [0.0, 0.2]}
-numerics: {dx: 0.004, h_over_dx: 1.3, viscosity_alpha: 0.02}
+numerics: {dx: 0.004}
 time: {t_end: 0.3, output_every: 0.01}
 output: {vtu: true}
 reference: {metric: martin_moyce_front, params: {column_width: 0.1}}

@@ -43,6 +43,6 @@ gauges:
   every: 0.02
   probes:
     upstream: {x: 1.5}
-numerics: {dx: 0.04, h_over_dx: 1.3, viscosity_alpha: 0.02, density_diffusion: 0.1}
+numerics: {dx: 0.04, density_diffusion: {delta: 0.1, form: hydrostatic}}
 time: {t_end: 6.0, output_every: 0.05}
 output: {vtu: true}

@@ -9,7 +9,7 @@ fluid:
   sound_speed: auto
   blocks:
     - {x: [0.0, 0.5], z: [0.0, 0.3]}
-numerics: {dx: 0.01, h_over_dx: 1.3, viscosity_alpha: 0.02}
+numerics: {dx: 0.01}
 time: {t_end: 1.0, output_every: 0.1}
 output: {vtu: true}
 reference: {metric: hydrostatic_pressure, params: {depth: 0.3}}

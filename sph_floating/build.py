@@ -61,7 +61,7 @@ class Scene:
                  "tank walls"]
         if self.case.numerics.density_diffusion:
             num = self.case.numerics
-            parts.append(f"delta-SPH ({num.density_diffusion_form}, delta = {num.density_diffusion})")
+            parts.append(f"delta-SPH ({num.density_diffusion.form}, delta = {num.delta})")
         if self.case.numerics.tension == "clipped":
             parts.append("tension clipped")
         if self.wavemaker is not None:
@@ -108,9 +108,21 @@ def estimate_speed(case: Case) -> float:
         if body.motion == "prescribed":
             u = math.hypot(*body.prescribed.velocity)
         else:
-            u = math.hypot(*body.velocity) + math.sqrt(2.0 * g * max(0.0, body.position[1] - water_top))
+            # the speed at which its lowest point reaches the water: sqrt(U^2 + 2 g fall)
+            fall = max(0.0, body_lowest_z(body) - water_top)
+            u = math.sqrt(body.velocity[0] ** 2 + body.velocity[1] ** 2 + 2.0 * g * fall)
         speed = max(speed, u)
     return max(speed, 1e-3)
+
+
+def body_lowest_z(body) -> float:
+    """Height of the lowest point of a body's outline at its initial position and angle."""
+    from .components.body import body_solid, mass_properties
+    from .geometry import rotation
+
+    cog = mass_properties(body).cog_shape
+    rot = rotation(math.radians(body.angle_deg))
+    return min(float(((piece - cog) @ rot.T)[:, 1].min()) for piece in body_solid(body).pieces) + body.position[1]
 
 
 def tank_walls(case: Case, dx: float, n: int) -> np.ndarray:

@@ -35,6 +35,7 @@ def validate_report(case: Case) -> str:
     lines.append(f"  {'total':<12} {scene.n_particles:>9d}")
     lines += [
         f"dx = {scene.dx:g} m, h = {scene.h:.4g} m, wall layers = {_layers(case)}",
+        scheme_line(case),
         f"sound speed c0 = {scene.c0:.4g} m/s ({'auto: ' if case.fluid.sound_speed == 'auto' else ''}"
         f"expected flow speed {scene.speed_estimate:.3g} m/s, Mach {scene.speed_estimate / scene.c0:.3f})",
         f"estimated dt = {dt:.3e} s (set by the {limiter} limit), about {steps:.3g} steps to t_end",
@@ -60,6 +61,26 @@ def validate_report(case: Case) -> str:
     for w in scene.warnings:
         lines.append(f"warning: {w}")
     return "\n".join(lines)
+
+
+def scheme_line(case: Case) -> str:
+    """The resolved numerics, with the fields that differ from the named preset marked '*'."""
+    from .case.schemes import SCHEMES
+
+    num = case.numerics
+    preset = SCHEMES[num.scheme]
+    values = num.model_dump(mode="json", exclude={"dx", "scheme", "wall_layers"})
+    parts = []
+    for key, value in values.items():
+        if value is False:
+            shown = "off"
+        elif isinstance(value, dict):
+            shown = ", ".join(f"{k} {v}" for k, v in value.items())
+        else:
+            shown = value
+        mark = "" if value == preset.get(key) else "*"
+        parts.append(f"{key} = {shown}{mark}" if not isinstance(value, dict) else f"{key} = ({shown}){mark}")
+    return f"scheme '{num.scheme}': " + "; ".join(parts) + ("  (* differs from the preset)" if "*" in "".join(parts) else "")
 
 
 def _layers(case: Case) -> int:

@@ -36,13 +36,13 @@ class FluidSystem:
         self.alpha = num.viscosity_alpha
         self.kernel = KERNELS[num.kernel]
         self.clip_tension = num.tension == "clipped"
-        delta = num.density_diffusion
+        delta = num.delta
         if delta:
             # the density gradient G that the diffusion leaves alone: hydrostatic, rho0 g / c0^2,
             # or the renormalised gradient of the current density, recomputed per evaluation
             self.grad_rho = np.zeros((nf, 2))
             self.grad_rho[:, 1] = -s.rho0 * s.gravity / (s.c0 * s.c0)
-            self.renormalise = num.density_diffusion_form == "renormalised"
+            self.renormalise = num.density_diffusion.form == "renormalised"
             self.delta = delta
             self._fluid_rates = self._rates_with_diffusion
         else:
@@ -119,3 +119,4 @@ class FluidSystem:
 
     def max_density_deviation(self) -> float:
         return fk.max_abs_deviation(self.rho[: self.nf], self.scene.rho0)
+

@@ -8,9 +8,11 @@ Units are SI; x is horizontal, z vertical (up), angles in degrees counter-clockw
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal, Union
+from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from .schemes import DEFAULT_SCHEME, SCHEMES
 
 # Size limits keep a typo from asking for 1e12 particles.
 MAX_LENGTH = 1.0e3
@@ -48,7 +50,7 @@ class FluidBlock(Model):
 
 class Fluid(Model):
     density: float = Field(1000.0, gt=1.0, le=1.0e5, description="Reference density rho0 [kg/m^3].")
-    sound_speed: Union[Annotated[float, Field(gt=0.0, le=1.0e4)], Literal["auto"]] = Field(
+    sound_speed: Annotated[float, Field(gt=0.0, le=10000.0)] | Literal["auto"] = Field(
         "auto",
         description="Numerical sound speed c0 [m/s], or 'auto': 10 x the largest expected flow "
         "speed of the scene (Mach < 0.1).",
@@ -57,56 +59,115 @@ class Fluid(Model):
     blocks: list[FluidBlock] = Field(min_length=1, max_length=100, description="Rectangles of water at rest at t = start.")
 
 
+class DensityDiffusion(Model):
+    """delta-SPH density diffusion: drho_i/dt += delta h c0 sum_j psi_ij . grad_i W_ij V_j."""
+
+    delta: float = Field(0.1, gt=0.0, le=1.0, description="delta of the diffusion term (0.1 is the usual value).")
+    form: Literal["hydrostatic", "renormalised"] = Field(
+        "hydrostatic",
+        description="'hydrostatic' (Molteni & Colagrossi 2009, the hydrostatic density difference removed as in "
+        "Fourtakas et al. 2019) or 'renormalised' (Antuono et al. 2010: renormalised density gradients, "
+        "consistent at the free surface; one more pass over the neighbours).",
+    )
+
+
 class Numerics(Model):
+    """Numerical scheme. `scheme` names a complete preset (sph_floating/case/schemes.py); every
+    other field left out takes the preset's value, so a case states only what differs."""
+
     dx: float = Field(gt=0.0, le=10.0, allow_inf_nan=False, description="Initial particle spacing [m].")
-    h_over_dx: float = Field(1.3, ge=1.0, le=2.5, description="Smoothing length h / dx (kernel support 2h).")
+    scheme: Literal[tuple(SCHEMES)] = Field(  # type: ignore[valid-type]
+        DEFAULT_SCHEME,
+        description="Preset the other fields default to: 'doring' (the paper's: cubic spline, h = 1.3 dx, "
+        "no density diffusion; the default) or 'wendland_delta' (Wendland C2, h = 2 dx, renormalised "
+        "delta-SPH, tension clipped: for waves; its body loads are not validated). docs/schemes.md.",
+    )
+    h_over_dx: float = Field(
+        None, ge=1.0, le=2.5,
+        description="Smoothing length h / dx (kernel support 2h). Default: from the scheme.",
+    )
     kernel: Literal["cubic_spline", "wendland_c2"] = Field(
-        "cubic_spline",
-        description="Smoothing kernel: 'cubic_spline' (the paper's) or 'wendland_c2' (Wendland 1995), "
-        "which at h = 2 dx damps gravity waves about 8 x less (README, 'Waves'); where waves break on "
-        "a wall, name tension: clipped with it.",
+        None,
+        description="Smoothing kernel: 'cubic_spline' (the paper's) or 'wendland_c2' (Wendland 1995). Default: from the scheme.",
     )
     cfl: float = Field(
-        0.5, gt=0.0, le=3.0,
-        description="Acoustic CFL number: dt <= cfl * h / (c0 + |v|max). The default keeps a margin "
-        "below the largest stable value measured for SSP-RK3 (see README).",
+        None, gt=0.0, le=3.0,
+        description="Acoustic CFL number: dt <= cfl * h / (c0 + |v|max). Default: from the scheme.",
     )
-    force_cfl: float = Field(0.25, gt=0.0, le=1.0, description="Force limit: dt <= force_cfl * sqrt(h / |a|max).")
-    viscosity_alpha: float = Field(0.02, ge=0.0, le=1.0, description="Monaghan artificial viscosity alpha (fluid-fluid pairs).")
-    density_diffusion: float | None = Field(
+    force_cfl: float = Field(
         None, gt=0.0, le=1.0,
-        description="delta of the delta-SPH density diffusion term, e.g. 0.1; absent means no "
-        "diffusion term.",
+        description="Force limit: dt <= force_cfl * sqrt(h / |a|max). Default: from the scheme.",
     )
-    density_diffusion_form: Literal["hydrostatic", "renormalised"] = Field(
-        "hydrostatic",
-        description="Form of the diffusion term: 'hydrostatic' (Molteni & Colagrossi 2009, the "
-        "hydrostatic density difference removed as in Fourtakas et al. 2019) or 'renormalised' "
-        "(Antuono et al. 2010: renormalised density gradients, consistent at the free surface; "
-        "less damping of waves, one more pass over the neighbours). Unused without density_diffusion.",
+    viscosity_alpha: float = Field(
+        None, ge=0.0, le=1.0,
+        description="Monaghan artificial viscosity alpha (fluid-fluid pairs). Default: from the scheme.",
+    )
+    density_diffusion: DensityDiffusion | Literal[False] = Field(
+        None, description="delta-SPH density diffusion block {delta, form}, or false for none. Default: from the scheme.",
     )
     tension: Literal["allowed", "clipped"] = Field(
-        "allowed",
-        description="'allowed': the Tait equation of state gives the fluid tension where its density "
+        None, description="'allowed': the Tait equation of state gives the fluid tension where its density "
         "falls below rho0 (the paper's model). 'clipped': fluid density is floored at rho0, so the gauge "
-        "pressure is never negative: spray and thin sheets that the continuity equation stretches "
-        "below rho0 stay at atmospheric pressure instead of carrying a spurious tension, which leaves "
-        "them no repulsion from a wall they land on.",
+        "pressure is never negative (spray that the continuity equation stretches below rho0 stays at "
+        "atmospheric pressure). Default: from the scheme.",
     )
-    wall_layers: int | None = Field(None, ge=1, le=10, description="Layers of boundary particles; default covers the kernel support 2h.")
+    wall_layers: int | None = Field(
+        None, ge=1, le=10,
+        description="Layers of boundary particles; default covers the kernel support 2h.",
+    )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _fill_from_scheme(cls, data):
+        if not isinstance(data, dict):
+            return data
+        data = dict(data)
+        if "density_diffusion_form" in data:
+            # the flat layout of format 1 (run directories before the scheme presets): its resolved
+            # files always carry the form, and a missing delta meant no diffusion
+            form = data.pop("density_diffusion_form")
+            delta = data.get("density_diffusion")
+            data["density_diffusion"] = {"delta": delta, "form": form} if delta else False
+        name = data.get("scheme", DEFAULT_SCHEME)
+        preset = SCHEMES.get(name)
+        if preset is None:
+            return data  # the Literal reports the bad name with what is allowed
+        for key, value in preset.items():
+            if data.get(key) is None:
+                data[key] = value
+        dd = data.get("density_diffusion")
+        if isinstance(dd, (int, float)) and not isinstance(dd, bool):
+            # shorthand: a number is delta, the form stays the preset's (or the block's default)
+            form = preset["density_diffusion"]["form"] if preset["density_diffusion"] else "hydrostatic"
+            data["density_diffusion"] = {"delta": dd, "form": form}
+        elif isinstance(dd, dict) and preset["density_diffusion"]:
+            # a partial block: what it leaves out is the preset's
+            data["density_diffusion"] = {**preset["density_diffusion"], **dd}
+        return data
+
+    @property
+    def delta(self) -> float | None:
+        """delta of the density diffusion, None without it."""
+        return self.density_diffusion.delta if self.density_diffusion else None
 
 
 class Time(Model):
     start: float = Field(0.0, ge=0.0, le=1.0e6, description="Simulated time at the initial state [s].")
     t_end: float = Field(gt=0.0, le=1.0e6, allow_inf_nan=False, description="Simulated time at which the run stops [s].")
-    output_every: float = Field(gt=0.0, le=1.0e6, allow_inf_nan=False, description="Interval between snapshots [s]; steps are shortened to land on them.")
+    output_every: float = Field(
+        gt=0.0, le=1.0e6, allow_inf_nan=False,
+        description="Interval between snapshots [s]; steps are shortened to land on them.",
+    )
     series_every: int = Field(10, ge=1, le=100_000, description="Write the global diagnostics series every this many steps.")
     dt_max: float | None = Field(None, gt=0.0, le=10.0, description="Optional upper bound on the time step [s].")
 
 
 class Output(Model):
     vtu: bool = Field(True, description="Write VTU snapshots and .pvd collections for ParaView.")
-    checkpoint_every: float = Field(600.0, gt=0.0, le=1.0e6, description="Wall-clock seconds between checkpoints (one is also written at the end and on Ctrl-C).")
+    checkpoint_every: float = Field(
+        600.0, gt=0.0, le=1.0e6,
+        description="Wall-clock seconds between checkpoints (one is also written at the end and on Ctrl-C).",
+    )
 
 
 # --- bodies -----------------------------------------------------------------------------------
@@ -155,7 +216,7 @@ class PiercedBoxShape(Model):
     openings: list[Opening] = Field(default_factory=list, max_length=8, description="Openings through the walls.")
 
     @model_validator(mode="after")
-    def _inner_fits(self) -> "PiercedBoxShape":
+    def _inner_fits(self) -> PiercedBoxShape:
         if self.inner_width >= self.outer_width or self.inner_height >= self.outer_height:
             raise ValueError("inner rectangle must be smaller than the outer one")
         return self
@@ -163,13 +224,16 @@ class PiercedBoxShape(Model):
 
 class PolygonShape(Model):
     kind: Literal["polygon"]
-    vertices_xz: list[Point] = Field(min_length=3, max_length=1000, description="Vertices of a simple polygon in the shape frame, any orientation [m].")
+    vertices_xz: list[Point] = Field(
+        min_length=3, max_length=1000,
+        description="Vertices of a simple polygon in the shape frame, any orientation [m].",
+    )
 
     def vertices(self) -> list[tuple[float, float]]:
         return [tuple(v) for v in self.vertices_xz]
 
 
-Shape = Annotated[Union[WedgeShape, BoxShape, PiercedBoxShape, PolygonShape], Field(discriminator="kind")]
+Shape = Annotated[WedgeShape | BoxShape | PiercedBoxShape | PolygonShape, Field(discriminator="kind")]
 
 
 class PointMass(Model):
@@ -188,18 +252,28 @@ class Body(Model):
     shape: Shape
     density: float | None = Field(None, gt=0.0, le=1.0e5, description="Solid density [kg/m^3] (give density or mass).")
     mass: float | None = Field(None, gt=0.0, le=1.0e8, description="Mass per unit span [kg/m], point masses excluded.")
-    inertia: float | None = Field(None, gt=0.0, le=1.0e9, description="Moment of inertia about the centre of gravity [kg m^2/m], point masses included; default from the exact geometry.")
+    inertia: float | None = Field(
+        None, gt=0.0, le=1.0e9,
+        description="Moment of inertia about the centre of gravity [kg m^2/m], point masses included; "
+        "default from the exact geometry.",
+    )
     point_masses: list[PointMass] = Field(default_factory=list, max_length=100, description="Point masses fixed to the body.")
     position: Point = Field(description="Initial position of the centre of gravity (point masses included) [m].")
     angle_deg: float = Field(0.0, ge=-360.0, le=360.0, description="Initial angle of the body, counter-clockwise [deg].")
     velocity: Point = Field((0.0, 0.0), description="Initial velocity of the centre of gravity [m/s].")
     omega: float = Field(0.0, ge=-1e3, le=1e3, description="Initial angular velocity, counter-clockwise [rad/s].")
-    motion: Literal["free", "fixed", "prescribed"] = Field("free", description="free: moves under fluid loads and gravity; fixed: does not move; prescribed: moves with `prescribed`.")
-    free_dofs: list[Literal["x", "z", "angle"]] = Field(["x", "z", "angle"], description="Degrees of freedom a free body may use; e.g. [z] for heave only.")
+    motion: Literal["free", "fixed", "prescribed"] = Field(
+        "free",
+        description="free: moves under fluid loads and gravity; fixed: does not move; prescribed: moves with `prescribed`.",
+    )
+    free_dofs: list[Literal["x", "z", "angle"]] = Field(
+        ["x", "z", "angle"],
+        description="Degrees of freedom a free body may use; e.g. [z] for heave only.",
+    )
     prescribed: PrescribedMotion | None = Field(None, description="Kinematics of a prescribed body.")
 
     @model_validator(mode="after")
-    def _consistent(self) -> "Body":
+    def _consistent(self) -> Body:
         if (self.density is None) == (self.mass is None):
             raise ValueError("give exactly one of density or mass")
         if self.motion == "prescribed" and self.prescribed is None:
@@ -225,7 +299,7 @@ class PistonWavemaker(Model):
     ramp_periods: float = Field(0.0, ge=0.0, le=100.0, description="Periods over which the stroke ramps up (0: none).")
 
     @model_validator(mode="after")
-    def _one_spec(self) -> "PistonWavemaker":
+    def _one_spec(self) -> PistonWavemaker:
         by_stroke = self.amplitude is not None and self.omega is not None
         by_wave = self.wave_height is not None and self.period is not None
         partial = (self.amplitude is None) != (self.omega is None) or (self.wave_height is None) != (self.period is None)
@@ -242,12 +316,15 @@ class Beach(Model):
 
 
 class Gauge(Model):
-    kind: Literal["elevation", "pressure"] = Field("elevation", description="elevation: free-surface z at x; pressure: p at (x, z).")
+    kind: Literal["elevation", "pressure"] = Field(
+        "elevation",
+        description="elevation: free-surface z at x; pressure: p at (x, z).",
+    )
     x: Coord = Field(description="Horizontal position [m].")
     z: Coord | None = Field(None, description="Height of a pressure probe [m].")
 
     @model_validator(mode="after")
-    def _z_for_pressure(self) -> "Gauge":
+    def _z_for_pressure(self) -> Gauge:
         if self.kind == "pressure" and self.z is None:
             raise ValueError("a pressure gauge needs z")
         return self
@@ -269,11 +346,17 @@ class Reference(Model):
         "archimedes_draft: error of the settled centre of gravity in dx; biesel_wave_height: relative error of H "
         "at the gauges; richardson: against the finest run, Richardson-extrapolated.")
     params: dict[str, float] = Field(default_factory=dict, description="Metric parameters, e.g. {column_width: 0.1}.")
-    quantity: str | None = Field(None, max_length=200, description="For richardson: the scalar compared, e.g. 'bodies.wedge.max_acceleration_z'.")
+    quantity: str | None = Field(
+        None, max_length=200,
+        description="For richardson: the scalar compared, e.g. 'bodies.wedge.max_acceleration_z'.",
+    )
 
 
 class Case(Model):
-    name: str = Field(min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$", description="Case name, used for the run directory.")
+    name: str = Field(
+        min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$",
+        description="Case name, used for the run directory.",
+    )
     description: str = Field("", max_length=10_000, description="Free text: what the case is and where its numbers come from.")
     tank: Tank
     fluid: Fluid
@@ -289,7 +372,7 @@ class Case(Model):
     )
 
     @model_validator(mode="after")
-    def _physics(self) -> "Case":
+    def _physics(self) -> Case:
         dx, L, H = self.numerics.dx, self.tank.length, self.tank.height
         tol = 1e-9
         for i, b in enumerate(self.fluid.blocks):

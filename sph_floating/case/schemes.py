@@ -1,0 +1,37 @@
+"""Named numerical schemes: complete sets of numerics values that a case starts from.
+
+A case names `numerics.scheme` and states only what differs; `Numerics` fills every other field
+from the preset, so the resolved case (case.resolved.yaml) records every value. Pure data: the
+measurements behind each preset are in docs/schemes.md.
+"""
+
+from __future__ import annotations
+
+SCHEMES: dict[str, dict] = {
+    # Doring, Oger, Alessandrini & Ferrant: cubic spline, h = 1.3 dx, no density diffusion,
+    # Monaghan viscosity, the Tait fluid allowed into tension. The default: the only preset whose
+    # body loads meet the constant-speed wedge reference (docs/schemes.md).
+    "doring": {
+        "kernel": "cubic_spline",
+        "h_over_dx": 1.3,
+        "cfl": 0.5,
+        "force_cfl": 0.25,
+        "viscosity_alpha": 0.02,
+        "density_diffusion": False,
+        "tension": "allowed",
+    },
+    # Wendland C2 at h = 2 dx with the renormalised delta-SPH and tension clipped: gravity waves
+    # within 2 % of linear theory and a hydrostatic still tank, but body loads 40-110 % high on
+    # the constant-speed wedge (docs/schemes.md), so not the default yet.
+    "wendland_delta": {
+        "kernel": "wendland_c2",
+        "h_over_dx": 2.0,
+        "cfl": 0.5,
+        "force_cfl": 0.25,
+        "viscosity_alpha": 0.005,
+        "density_diffusion": {"delta": 0.1, "form": "renormalised"},
+        "tension": "clipped",
+    },
+}
+
+DEFAULT_SCHEME = "doring"

@@ -1,0 +1,92 @@
+"""Numerics presets (numerics.scheme): a case states only what differs, the resolved case records
+every value, and the resolved file reads back to the same numerics."""
+
+import math
+
+import pytest
+
+from sph_floating.build import body_lowest_z, estimate_speed
+from sph_floating.case.loading import case_to_yaml, validate_case
+from sph_floating.case.models import Numerics
+from sph_floating.case.schemes import DEFAULT_SCHEME, SCHEMES
+from sph_floating.errors import CaseError
+from sph_floating.report import scheme_line
+
+from ..conftest import small_tank
+
+FIELDS = ("kernel", "h_over_dx", "cfl", "force_cfl", "viscosity_alpha", "density_diffusion", "tension")
+
+
+@pytest.mark.parametrize("name", list(SCHEMES))
+def test_a_preset_fills_every_field(name):
+    num = Numerics(dx=0.01, scheme=name)
+    preset = SCHEMES[name]
+    assert set(FIELDS) == set(preset)
+    for key in FIELDS:
+        value = getattr(num, key)
+        assert (value.model_dump() if hasattr(value, "model_dump") else value) == preset[key], key
+
+
+def test_the_default_scheme_is_named_and_stated_fields_win():
+    assert Numerics(dx=0.01).scheme == DEFAULT_SCHEME
+    num = Numerics(dx=0.01, scheme="wendland_delta", viscosity_alpha=0.02, tension="allowed")
+    assert (num.viscosity_alpha, num.tension, num.kernel) == (0.02, "allowed", "wendland_c2")
+
+
+def test_density_diffusion_block_shorthand_partial_and_off():
+    assert Numerics(dx=0.01).density_diffusion is False and Numerics(dx=0.01).delta is None
+    # a number is delta; with no diffusion in the preset the form is the block's default (hydrostatic,
+    # what a bare number meant before the presets)
+    num = Numerics(dx=0.01, density_diffusion=0.05)
+    assert (num.delta, num.density_diffusion.form) == (0.05, "hydrostatic")
+    # a partial block under a preset with diffusion keeps the preset's form
+    num = Numerics(dx=0.01, scheme="wendland_delta", density_diffusion={"delta": 0.2})
+    assert (num.delta, num.density_diffusion.form) == (0.2, "renormalised")
+    assert Numerics(dx=0.01, scheme="wendland_delta", density_diffusion=False).delta is None
+
+
+def test_the_flat_layout_of_older_run_directories_still_reads():
+    old = {"dx": 0.01, "h_over_dx": 1.3, "kernel": "cubic_spline", "cfl": 0.5, "force_cfl": 0.25,
+           "viscosity_alpha": 0.02, "density_diffusion_form": "hydrostatic", "tension": "allowed"}
+    assert Numerics(**old).density_diffusion is False
+    num = Numerics(**{**old, "density_diffusion": 0.1, "density_diffusion_form": "renormalised"})
+    assert (num.delta, num.density_diffusion.form) == (0.1, "renormalised")
+
+
+def test_the_resolved_case_records_every_value_and_reads_back():
+    case = validate_case(small_tank(numerics={"dx": 0.02, "scheme": "wendland_delta", "tension": "allowed"}))
+    text = case_to_yaml(case)
+    for key in FIELDS:
+        assert f"{key}:" in text, key
+    again = validate_case(__import__("yaml").safe_load(text))
+    assert again.numerics == case.numerics
+    # switched off survives the round trip (it is not left out as a None would be)
+    off = validate_case(small_tank(numerics={"dx": 0.02, "scheme": "wendland_delta", "density_diffusion": False}))
+    assert validate_case(__import__("yaml").safe_load(case_to_yaml(off))).numerics.delta is None
+
+
+def test_a_bad_scheme_name_lists_the_presets():
+    with pytest.raises(CaseError) as err:
+        validate_case(small_tank(numerics={"dx": 0.02, "scheme": "dualsphysics"}))
+    assert "numerics.scheme" in str(err.value) and "doring" in str(err.value) and "wendland_delta" in str(err.value)
+
+
+def test_validate_names_the_scheme_and_marks_what_differs():
+    line = scheme_line(validate_case(small_tank(numerics={"dx": 0.02, "viscosity_alpha": 0.1})))
+    assert line.startswith("scheme 'doring':") and "viscosity_alpha = 0.1*" in line and "kernel = cubic_spline;" in line
+
+
+def test_automatic_sound_speed_uses_the_speed_of_the_body_s_lowest_point_at_the_water():
+    """A wedge released 0.05 m above the water (keel) at 4 m/s reaches it at sqrt(16 + 2 g 0.05);
+    its centre of gravity, higher up, does not count."""
+    deadrise, breadth = 30.0, 0.4
+    height = 0.5 * breadth * math.tan(math.radians(deadrise))
+    keel = 0.3 + 0.05
+    data = small_tank(bodies={"w": {"shape": {"kind": "wedge", "deadrise_deg": deadrise, "breadth": breadth},
+                                    "mass": 10.0, "position": [1.0, keel + 2 * height / 3], "velocity": [0.0, -4.0]}})
+    case = validate_case(data)
+    assert body_lowest_z(case.bodies["w"]) == pytest.approx(keel, abs=1e-12)
+    assert estimate_speed(case) == pytest.approx(math.sqrt(16.0 + 2 * 9.81 * 0.05), rel=1e-12)
+    # heeled by 10 deg, the lowest point is a deck corner or the keel, whichever is lower
+    heeled = validate_case({**data, "bodies": {"w": {**data["bodies"]["w"], "angle_deg": 80.0}}})
+    assert body_lowest_z(heeled.bodies["w"]) < keel
