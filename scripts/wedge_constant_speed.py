@@ -1,0 +1,60 @@
+"""Constant-speed wedge entry (deadrise 30 deg, V = 1 m/s, no gravity): the force coefficient
+C = F / (rho V^3 t) against Zhao & Faltinsen's 14.1, per scheme.
+
+    python scripts/wedge_constant_speed.py [--set PATH=VALUE ...] [--dx 0.005]
+
+Same set-up as tests/cases/test_bodies.py::test_constant_speed_wedge_force_against_zhao_faltinsen:
+least-squares fit of F = C rho V^3 t where the Wagner half-width spans 10 dx to the chine's 0.2 m.
+Also prints the force's noise: RMS of F minus its 2 ms moving average, over the fit window, / mean F.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import tempfile
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from sph_floating.case.loading import apply_overrides, parse_overrides, validate_case
+from sph_floating.run import execute
+from sph_floating.validation.references import ZHAO_FALTINSEN_30DEG, moving_average
+
+
+def run(dx: float, sets: list[str]) -> dict:
+    V, gap = 1.0, 0.5 * dx
+    height = 0.2 * math.tan(math.radians(30))
+    data = {"name": "wedge_cs", "tank": {"length": 1.0, "height": 0.8},
+            "fluid": {"gravity": 0.0, "sound_speed": 30.0, "blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.6]}]},
+            "bodies": {"wedge": {"shape": {"kind": "wedge", "deadrise_deg": 30.0, "breadth": 0.4}, "mass": 10.0,
+                                 "position": [0.5, 0.6 + gap + 2 * height / 3], "motion": "prescribed",
+                                 "prescribed": {"velocity": [0.0, -V]}}},
+            "numerics": {"dx": dx}, "time": {"t_end": 0.045, "output_every": 0.015}, "output": {"vtu": False}}
+    case = validate_case(apply_overrides(data, parse_overrides(sets)))
+    with tempfile.TemporaryDirectory() as tmp:
+        summary = execute(case, Path(tmp) / "run", quiet=True, progress=False)
+        with h5py.File(Path(tmp) / "run" / "run.h5") as f:
+            t = f["bodies/wedge/time"][:] - gap / V
+            fz = f["bodies/wedge/force"][:, 1]
+    half_width = 0.5 * math.pi * V * t / math.tan(math.radians(30))
+    window = half_width >= 10 * dx
+    coef = float(np.sum(fz[window] * t[window]) / np.sum(t[window] ** 2) / (1000.0 * V**3))
+    tf, ff = moving_average(t, fz, 0.002)
+    sel = (tf >= t[window][0]) & (tf <= t[window][-1])
+    noise = float(np.sqrt(np.mean((np.interp(tf[sel], t, fz) - ff[sel]) ** 2)) / np.mean(ff[sel]))
+    return {"C": coef, "error": coef / ZHAO_FALTINSEN_30DEG - 1, "noise": noise, "wall_s": summary["wall_time_s"]}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dx", type=float, default=0.005)
+    ap.add_argument("--set", action="append", default=[], metavar="PATH=VALUE")
+    args = ap.parse_args()
+    r = run(args.dx, args.set)
+    print(f"| {' '.join(args.set) or 'default'} | {r['C']:.2f} | {r['error']:+.1%} | {r['noise']:.1%} | {r['wall_s']:.0f} |")
+
+
+if __name__ == "__main__":
+    main()
