@@ -110,8 +110,11 @@ def test_constant_speed_wedge_force_against_zhao_faltinsen(tmp_path):
     assert np.allclose(s["velocity"], [0.0, -V]) and np.all(s["acceleration"] == 0.0)
 
 
-def test_body_free_run_is_unchanged_bit_for_bit():
-    """A case without bodies gives the stored reference exactly (scripts/make_reference.py)."""
+def test_body_free_run_is_unchanged_to_round_off():
+    """A case without bodies gives the stored reference (scripts/make_reference.py) to round-off.
+    Not bit for bit: another CPU's floating point (fused multiply-add, vector width) changes the
+    last bits; measured here against the reference made elsewhere: |dx| 2e-15 m, |dv| 3e-13 m/s,
+    |drho| 4e-12 kg/m3 after 219 steps. Any change to the numerics moves them by orders more."""
     threads = numba.get_num_threads()
     try:
         got = regression.run_reference(ROOT / "cases" / "dam_break.yaml")
@@ -119,8 +122,8 @@ def test_body_free_run_is_unchanged_bit_for_bit():
         numba.set_num_threads(threads)
     ref = np.load(ROOT / "tests" / "data" / "dam_break_reference.npz")
     assert int(ref["steps"]) == int(got["steps"])
-    for key in ("x", "v", "rho"):
-        assert np.array_equal(ref[key], got[key]), key
+    for key, atol in (("x", 1e-10), ("v", 1e-9), ("rho", 1e-7)):
+        assert np.allclose(ref[key], got[key], rtol=0.0, atol=atol), (key, np.abs(ref[key] - got[key]).max())
 
 
 def test_free_fall_wedge_against_wagner(tmp_path):
