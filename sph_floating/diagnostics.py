@@ -157,14 +157,14 @@ class Diagnostics:
         sys = sim.system
         nf = sys.nf
         g = self.scene.gravity
-        e = sys.kinetic_energy() + g * float(np.dot(sys.m[:nf], sys.x[:nf, 1]))
+        e = sys.kinetic_energy() + g * sys.potential_height()
         for component in self.components:
             for term in component.energy_terms(g):
                 e += term
         if self.energy0 is None:
             self.energy0 = e
             self.energy_scale = max(float(sys.m[:nf].sum()) * g * self.scene.dx, 1e-30)
-            self.potential0 = max(g * float(np.dot(sys.m[:nf], sys.x[:nf, 1])), 1e-30)
+            self.potential0 = max(g * sys.potential_height(), 1e-30)
         self.energy_drift = (e - self.energy0) / self.potential0
         self.energy_scale = max(self.energy_scale, sys.kinetic_energy())
         if self.energy_drift > ENERGY_FATAL:

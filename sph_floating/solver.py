@@ -117,6 +117,10 @@ class FluidSystem:
     def kinetic_energy(self) -> float:
         return fk.kinetic_energy(self.v[: self.nf], self.m[: self.nf])
 
+    def potential_height(self) -> float:
+        """sum_i m_i z_i over the fluid (the potential energy over g)."""
+        return fk.mass_moment_z(self.x[: self.nf], self.m[: self.nf])
+
     def max_density_deviation(self) -> float:
         return fk.max_abs_deviation(self.rho[: self.nf], self.scene.rho0)
 

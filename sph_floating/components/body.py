@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..case.models import Body, BoxShape, PiercedBoxShape
-from ..geometry import Solid, boundary_layers, rectangle, rotation, solid_mass_properties, surface_elements
+from ..geometry import Solid, boundary_layers, rectangle, solid_mass_properties, surface_elements
 
 DOF_INDEX = {"x": 0, "z": 1, "angle": 2}
 
@@ -127,7 +127,7 @@ class RigidBody:
     def kinematics(self, local: np.ndarray, q, qdot, qddot):
         """World position, velocity and acceleration of body-frame points:
         x = X + R r0,  v = V + w x r,  a = A + alpha x r - w^2 r   (r = R r0)."""
-        r = local @ rotation(q[2]).T
+        r = _rotate(local, q[2])
         w, alpha = qdot[2], qddot[2]
         pos = r + q[:2]
         vel = qdot[:2] + w * np.stack([-r[:, 1], r[:, 0]], axis=1)
@@ -141,8 +141,7 @@ class RigidBody:
                            for piece in body_solid(self.spec).pieces))
 
     def surface_world(self, q):
-        rot = rotation(q[2])
-        return self.surf_mid @ rot.T + q[:2], self.surf_normal @ rot.T
+        return _rotate(self.surf_mid, q[2]) + q[:2], _rotate(self.surf_normal, q[2])
 
     def hydrostatic_draft(self, rho_fluid: float) -> float | None:
         """Archimedes draft of an upright box or wedge at its initial angle 0 (None otherwise)."""
@@ -154,3 +153,13 @@ class RigidBody:
             # submerged triangle of depth d: area = d^2 / tan(beta)
             return math.sqrt(sub_area * math.tan(math.radians(shape.deadrise_deg)))
         return None
+
+
+def _rotate(points: np.ndarray, angle: float) -> np.ndarray:
+    """points rotated counter-clockwise by angle, element-wise: no BLAS call in the time loop
+    (sph_floating/__init__.py says why)."""
+    c, s = math.cos(angle), math.sin(angle)
+    out = np.empty_like(points)
+    out[:, 0] = c * points[:, 0] - s * points[:, 1]
+    out[:, 1] = s * points[:, 0] + c * points[:, 1]
+    return out

@@ -59,7 +59,7 @@ class BodyCoupling:
             q0 = -(gen * (p0[sl] - (centripetal * rs).sum(1))[:, None]).sum(0)
             # K u: a_s . R_s with a_s = J_s u, J_s^T R_s = (R_x, R_z, -r_z R_x + r_x R_z)
             jr = np.column_stack([rs[:, 0], rs[:, 1], -r[:, 1] * rs[:, 0] + r[:, 0] * rs[:, 1]])
-            kmat = gen.T @ jr
+            kmat = np.einsum("si,sj->ij", gen, jr)  # gen^T jr without a BLAS call
             mass = np.array([body.props.mass, body.props.mass, body.props.inertia])
             rhs = q0 + mass * np.array([0.0, -self.gravity, 0.0])
             u = np.zeros(3)

@@ -279,6 +279,15 @@ def kinetic_energy(v, m):
 
 
 @njit(parallel=True, cache=True)
+def mass_moment_z(x, m):
+    """sum_i m_i z_i (a numba reduction, not numpy's BLAS dot: sph_floating/__init__.py)."""
+    s = 0.0
+    for i in prange(x.shape[0]):
+        s += m[i] * x[i, 1]
+    return s
+
+
+@njit(parallel=True, cache=True)
 def count_nonfinite(a):
     n = 0
     for k in prange(a.shape[0]):
