@@ -72,6 +72,21 @@ def _stop(proc: subprocess.Popen) -> None:
     proc.communicate(timeout=30)
 
 
+def _read_plain(path, attempts: int = 20):
+    """Plain h5py, as a user would open it. Between two writes the file is whole; a read that
+    meets a write in progress (milliseconds; HDF5 gives no isolation without SWMR) fails with
+    OSError and is tried again, as docs/running.md tells users to do."""
+    for attempt in range(attempts):
+        try:
+            with h5py.File(path, "r") as f:
+                n = f["snapshots/time"].shape[0]
+                return f.attrs["status"], f.attrs["completed"], n, f["particles/fluid/x"][n - 1]
+        except OSError:
+            if attempt == attempts - 1:
+                raise
+            time.sleep(0.05)
+
+
 def _assert_rows_complete(run) -> None:
     """Every series has as many rows in each column as times (a row is whole or absent)."""
     for name, columns in [("series", run.series), *run.bodies.items(), *run.gauges.items()]:
@@ -86,10 +101,8 @@ def test_a_running_run_is_read_postprocessed_and_exported(tmp_path, case_file, c
     proc = _start(case_file, run_dir, LONG)
     try:
         _wait_until(proc, lambda: _snapshots(run_dir) >= 3)
-        with h5py.File(run_dir / "run.h5", "r") as f:  # plain h5py, as a user would open it
-            assert f.attrs["status"] == "running" and not f.attrs["completed"]
-            n = f["snapshots/time"].shape[0]
-            latest = f["particles/fluid/x"][n - 1]
+        status, completed, n, latest = _read_plain(run_dir / "run.h5")
+        assert status == "running" and not completed
         assert np.isfinite(latest).all() and np.any(latest != 0.0)  # written, not the fill value
 
         run = load_run(run_dir)
