@@ -23,15 +23,15 @@ from sph_floating.run import execute
 from sph_floating.validation.references import ZHAO_FALTINSEN_30DEG, moving_average
 
 
-def run(dx: float, sets: list[str]) -> dict:
+def run(dx: float, sets: list[str], t_end: float = 0.045, c0: float = 30.0) -> dict:
     V, gap = 1.0, 0.5 * dx
     height = 0.2 * math.tan(math.radians(30))
     data = {"name": "wedge_cs", "tank": {"length": 1.0, "height": 0.8},
-            "fluid": {"gravity": 0.0, "sound_speed": 30.0, "blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.6]}]},
+            "fluid": {"gravity": 0.0, "sound_speed": c0, "blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.6]}]},
             "bodies": {"wedge": {"shape": {"kind": "wedge", "deadrise_deg": 30.0, "breadth": 0.4}, "mass": 10.0,
                                  "position": [0.5, 0.6 + gap + 2 * height / 3], "motion": "prescribed",
                                  "prescribed": {"velocity": [0.0, -V]}}},
-            "numerics": {"dx": dx}, "time": {"t_end": 0.045, "output_every": 0.015}, "output": {"vtu": False}}
+            "numerics": {"dx": dx}, "time": {"t_end": t_end, "output_every": t_end / 3}, "output": {"vtu": False}}
     case = validate_case(apply_overrides(data, parse_overrides(sets)))
     with tempfile.TemporaryDirectory() as tmp:
         summary = execute(case, Path(tmp) / "run", quiet=True, progress=False)
@@ -51,9 +51,12 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dx", type=float, default=0.005)
     ap.add_argument("--set", action="append", default=[], metavar="PATH=VALUE")
+    ap.add_argument("--t-end", type=float, default=0.045, help="end of the entry [s] (chine at 0.073 s)")
+    ap.add_argument("--c0", type=float, default=30.0, help="sound speed [m/s]")
     args = ap.parse_args()
-    r = run(args.dx, args.set)
-    print(f"| {' '.join(args.set) or 'default'} | {r['C']:.2f} | {r['error']:+.1%} | {r['noise']:.1%} | {r['wall_s']:.0f} |")
+    r = run(args.dx, args.set, args.t_end, args.c0)
+    label = f"{' '.join(args.set) or 'default'}, c0 {args.c0:g}, to {args.t_end:g} s"
+    print(f"| {label} | {r['C']:.2f} | {r['error']:+.1%} | {r['noise']:.1%} | {r['wall_s']:.0f} |")
 
 
 if __name__ == "__main__":

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 SCHEMES: dict[str, dict] = {
     # Doring, Oger, Alessandrini & Ferrant: cubic spline, h = 1.3 dx, no density diffusion,
-    # Monaghan viscosity, the Tait fluid allowed into tension. The default: the only preset whose
-    # body loads meet the constant-speed wedge reference (docs/schemes.md).
+    # Monaghan viscosity, the Tait fluid allowed into tension. The default: its free-fall wedge loses
+    # speed as the added-mass model says (docs/schemes.md).
     "doring": {
         "kernel": "cubic_spline",
         "h_over_dx": 1.3,
@@ -21,8 +21,8 @@ SCHEMES: dict[str, dict] = {
         "tension": "allowed",
     },
     # Wendland C2 at h = 2 dx with the renormalised delta-SPH and tension clipped: gravity waves
-    # within 2 % of linear theory and a hydrostatic still tank, but body loads 40-110 % high on
-    # the constant-speed wedge (docs/schemes.md), so not the default yet.
+    # within 2 % of linear theory and a hydrostatic still tank, but the tension clip over-predicts
+    # body loads (the free-fall wedge loses 1.8 x the model's speed in 20 ms: docs/schemes.md).
     "wendland_delta": {
         "kernel": "wendland_c2",
         "h_over_dx": 2.0,
