@@ -29,33 +29,14 @@ def martin_moyce_error(times: np.ndarray, fronts: np.ndarray, a: float, gravity:
 def wagner_free_fall(mass: float, deadrise_deg: float, v0: float, rho: float = 1000.0, gravity: float = 9.81,
                      t_end: float = 0.05, n: int = 20000) -> dict[str, np.ndarray]:
     """Free-fall water entry of a symmetric wedge, Wagner added-mass model (per unit span):
-        (M + m_a) dV/dt = M g - V dm_a/dt,  m_a = pi rho c^2 / 2,  c = (pi / 2) z / tan(beta)
-    V > 0 downward, z the penetration of the keel. RK4 in time. Returns t, z, V, deceleration
-    a = -dV/dt and wetted half-width c."""
+    validation.wedge_entry.free_fall_entry with C = wagner_force_coefficient (m_a = pi rho c^2 / 2,
+    c = (pi / 2) z / tan(beta)), entered at v0. Returns t (from the entry), z, V (> 0 downward),
+    deceleration a = -dV/dt and the wetted half-width c."""
+    from .wedge_entry import free_fall_entry
+
+    s = free_fall_entry(mass, wagner_force_coefficient(deadrise_deg), v0, t_end, rho, gravity, n)
     k = 0.5 * np.pi / np.tan(np.radians(deadrise_deg))
-
-    def rhs(z, v):
-        c = k * z
-        m_a = 0.5 * np.pi * rho * c * c
-        dm_dz = np.pi * rho * c * k
-        return v, (mass * gravity - v * v * dm_dz) / (mass + m_a)
-
-    dt = t_end / n
-    t = np.arange(n + 1) * dt
-    z = np.zeros(n + 1)
-    v = np.zeros(n + 1)
-    a = np.zeros(n + 1)
-    v[0] = v0
-    for i in range(n):
-        k1 = rhs(z[i], v[i])
-        k2 = rhs(z[i] + 0.5 * dt * k1[0], v[i] + 0.5 * dt * k1[1])
-        k3 = rhs(z[i] + 0.5 * dt * k2[0], v[i] + 0.5 * dt * k2[1])
-        k4 = rhs(z[i] + dt * k3[0], v[i] + dt * k3[1])
-        z[i + 1] = z[i] + dt / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
-        v[i + 1] = v[i] + dt / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
-        a[i] = -k1[1]
-    a[-1] = -rhs(z[-1], v[-1])[1]
-    return {"t": t, "z": z, "V": v, "deceleration": a, "c": k * z}
+    return {"t": s["tau"], "z": s["z"], "V": -s["w"], "deceleration": s["az"], "c": k * s["z"]}
 
 
 # Vertical force on a wedge entering at constant speed V, F / (rho V^3 t), deadrise 30 deg:
