@@ -189,27 +189,19 @@ class Documenter:
         return "\n".join(out)
 
 
+# (JSON Schema key, how its bound reads), in the order the table shows them
+_BOUNDS = (("minimum", "≥ {}"), ("exclusiveMinimum", "> {}"), ("maximum", "≤ {}"), ("exclusiveMaximum", "< {}"))
+_SIZES = (("minLength", "length ≥ {}"), ("maxLength", "length ≤ {}"), ("pattern", "matches `{}`"))
+_ITEMS = (("minItems", "≥ {} items"), ("maxItems", "≤ {} items"))
+_ENTRIES = (("minProperties", "≥ {} entries"), ("maxProperties", "≤ {} entries"))
+
+
 def _own_bounds(node: dict) -> list[str]:
-    parts = []
-    for key, sym in (("minimum", "≥"), ("exclusiveMinimum", ">"), ("maximum", "≤"), ("exclusiveMaximum", "<")):
-        if key in node:
-            parts.append(f"{sym} {_number(node[key])}")
-    if "minLength" in node:
-        parts.append(f"length ≥ {node['minLength']}")
-    if "maxLength" in node:
-        parts.append(f"length ≤ {node['maxLength']}")
-    if "pattern" in node:
-        parts.append(f"matches `{node['pattern']}`")
+    rules = [(key, text, _number) for key, text in _BOUNDS] + [(key, text, str) for key, text in _SIZES]
     if node.get("type") == "array" and "prefixItems" not in node:
-        if "minItems" in node:
-            parts.append(f"≥ {node['minItems']} items")
-        if "maxItems" in node:
-            parts.append(f"≤ {node['maxItems']} items")
-    if "minProperties" in node:
-        parts.append(f"≥ {node['minProperties']} entries")
-    if "maxProperties" in node:
-        parts.append(f"≤ {node['maxProperties']} entries")
-    return parts
+        rules += [(key, text, str) for key, text in _ITEMS]
+    rules += [(key, text, str) for key, text in _ENTRIES]
+    return [text.format(show(node[key])) for key, text, show in rules if key in node]
 
 
 def _number(v) -> str:
