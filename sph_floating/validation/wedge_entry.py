@@ -150,3 +150,38 @@ def wedge_drop(case: Case, name: str) -> WedgeDrop | None:
         return None
     return WedgeDrop(props.mass, body.shape.deadrise_deg, body.shape.breadth, height, -float(body.velocity[1]),
                      case.time.start, case.fluid.density, case.fluid.gravity)
+
+
+def fit_entry_coefficient(mass: float, entry_speed: float, tau: np.ndarray, speed: np.ndarray,
+                          rho: float = 1000.0, gravity: float = 9.81, bounds: tuple[float, float] = (1.0, 100.0),
+                          tol: float = 1e-4) -> float:
+    """The coefficient C of the added-mass model whose falling speed best fits `speed` (positive
+    downward) at times `tau` after the entry, in the least-squares sense. The speed is the load
+    integrated once, so acoustic ringing of the force averages out: it measures the force
+    coefficient where a fit of the force itself is ringing (docs/schemes.md). Golden-section
+    search over `bounds` to a relative `tol`: the misfit is unimodal in C (a larger C slows
+    the body more at every time)."""
+    tau, speed = np.asarray(tau, float), np.asarray(speed, float)
+    if tau.size < 2 or tau.min() < 0.0 or tau.shape != speed.shape:
+        raise ValueError("fit_entry_coefficient: tau must be >= 0 with at least two samples, one speed each")
+    duration = float(tau.max())
+    n = max(400, int(duration / 1e-5))
+
+    def misfit(c: float) -> float:
+        s = free_fall_entry(mass, c, entry_speed, duration, rho, gravity, n)
+        return float(np.mean((speed + np.interp(tau, s["tau"], s["w"])) ** 2))
+
+    golden = 0.5 * (math.sqrt(5.0) - 1.0)
+    lo, hi = bounds
+    a, b = hi - golden * (hi - lo), lo + golden * (hi - lo)
+    fa, fb = misfit(a), misfit(b)
+    while hi - lo > tol * lo:
+        if fa < fb:
+            hi, b, fb = b, a, fa
+            a = hi - golden * (hi - lo)
+            fa = misfit(a)
+        else:
+            lo, a, fa = a, b, fb
+            b = lo + golden * (hi - lo)
+            fb = misfit(b)
+    return 0.5 * (lo + hi)

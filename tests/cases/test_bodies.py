@@ -14,13 +14,13 @@ import numpy as np
 from sph_floating.case.loading import validate_case
 from sph_floating.run import execute
 from sph_floating.studies import regression
+from sph_floating.studies.free_fall_wedge import symmetric_drop
 from sph_floating.validation.references import (
     von_karman_force_coefficient,
     wagner_force_coefficient,
 )
 
 from ..conftest import ROOT, small_tank
-from ..wedge_drop import symmetric_drop
 
 
 def case(**kw):
@@ -123,9 +123,9 @@ def test_body_free_run_is_unchanged_to_round_off():
 
 
 def test_free_fall_wedge_against_the_added_mass_model_coarse(tmp_path):
-    """The symmetric free-fall wedge (tests/wedge_drop.py) at dx = 5 mm, a guard: the 3 ms peak
+    """The symmetric free-fall wedge (sph_floating/studies/free_fall_wedge.py) at dx = 5 mm, a guard: the 3 ms peak
     within 0.8-1.25 x the model's, the speed's RMS difference over 38 ms within 10 % of the speed
-    the model loses (measured 8.5 % on the paper's scheme, 4.3 % with delta-SPH). The validation
+    the model loses (measured 4.3 % on the default, doring_delta; 8.5 % on the paper's doring). The validation
     is the slow test at 2.5 mm (tests/validation/test_free_fall_wedge.py)."""
     r = symmetric_drop(tmp_path / "run", 0.005)
     assert 0.8 <= r["peak_ratio"] <= 1.25, r["peak_ratio"]

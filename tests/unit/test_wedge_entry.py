@@ -19,6 +19,7 @@ from sph_floating.validation.wedge_entry import (
     WedgeDrop,
     entry_coefficients,
     entry_curves,
+    fit_entry_coefficient,
     free_fall_entry,
     wedge_drop,
 )
@@ -134,3 +135,21 @@ def test_drop_counts_point_masses_and_skips_what_it_cannot_model():
     assert wedge_drop(_wedge_data(position=[1.0, 0.25]), "w") is None  # starts in the water
     assert wedge_drop(_wedge_data(), "other") is None
     assert WedgeDrop(1.0, 30.0, 0.6, 0.0, 2.0, 0.1).entry_time == 0.1
+
+
+def test_the_fitted_coefficient_recovers_the_model_s_own():
+    """The fit inverts the model: a speed history made with C = 11.3 gives back 11.3. Add a
+    force ringing at f = 50 Hz by +-100 % of the mean deceleration (the SPH force's ringing, where
+    a fit of the force is off by up to 100 %): the speed moves by at most 1 / (2 pi f T) = 8.4 % of
+    the speed lost over T = 38 ms, which bounds the fit's error (measured 2.4 %)."""
+    speed0 = 3.43
+    s = free_fall_entry(MASS, 11.3, speed0, 0.038, RHO, G, n=20000)
+    tau = np.linspace(0.0, 0.038, 200)
+    speed = -np.interp(tau, s["tau"], s["w"])
+    assert fit_entry_coefficient(MASS, speed0, tau, speed, RHO, G) == pytest.approx(11.3, rel=1e-3)
+    mean_decel = (speed[0] - speed[-1]) / 0.038
+    ringing = mean_decel * np.sin(2 * math.pi * 50.0 * tau) / (2 * math.pi * 50.0)
+    assert fit_entry_coefficient(MASS, speed0, tau, speed + ringing, RHO, G) == pytest.approx(
+        11.3, rel=1 / (2 * math.pi * 50.0 * 0.038))
+    with pytest.raises(ValueError, match="tau"):
+        fit_entry_coefficient(MASS, speed0, tau[:1], speed[:1])
