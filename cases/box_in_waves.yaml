@@ -11,9 +11,9 @@ description: >
   a 1:3.3 beach from x = 5 m. The box rolls about 45 deg with a period of 1.1 s, lightly
   damped; so far from the paddle, the waves (a one-period ramp softens their front) reach it at
   about t = 6 s. The launch angle of 2 deg stands for the imperfection of a real
-  launch: the upright attitude is an unstable equilibrium. The scheme doring_delta (the paper's
-  with delta-SPH) is named because a body that lands on the water otherwise keeps a spuriously
-  compressed layer of fluid under it.
+  launch: the upright attitude is an unstable equilibrium. The default scheme (doring_delta, the
+  paper's with delta-SPH) matters here: without density diffusion a body that lands on the water
+  keeps a spuriously compressed layer of fluid under it.
   The automatic c0 (31 m/s) is kept: with c0 = 20 m/s the landing and the rolling corners reached
   Mach 0.14.
 tank: {length: 7.0, height: 1.0}
@@ -35,6 +35,6 @@ gauges:
   probes:
     upstream: {x: 1.5}
     before_box: {x: 2.9}
-numerics: {dx: 0.02, scheme: doring_delta}
+numerics: {dx: 0.02}
 time: {t_end: 11.0, output_every: 0.05}
 output: {vtu: true}

@@ -15,7 +15,7 @@ description: >
   tank's length (0.17 m) as the box sinks in; the box sinks below its equilibrium in its first
   heave and the opening takes in water from t = 1.3 s (about 740 kg/m inside by t = 6 s at
   dx = 0.04). Flooded, the box is slightly heavier than the water its walls displace, so it
-  slowly sinks. Numerics: doring_delta (delta-SPH) against the compressed layer a landing body leaves; c0 = 30
+  slowly sinks. Numerics: the default (delta-SPH against the compressed layer a landing body leaves); c0 = 30
   m/s, below the automatic 63 m/s (10 x the free-fall speed over the depth), because at 63 m/s
   the run stopped at t = 3.9 s with a pressure eruption near the paddle (README, "Waves"); at
   30 m/s the water pouring into the cavity reaches Mach 0.25 and the density deviates by up to
@@ -43,6 +43,6 @@ gauges:
   every: 0.02
   probes:
     upstream: {x: 1.5}
-numerics: {dx: 0.04, scheme: doring_delta}
+numerics: {dx: 0.04}
 time: {t_end: 6.0, output_every: 0.05}
 output: {vtu: true}

@@ -78,9 +78,9 @@ class Numerics(Model):
     dx: float = Field(gt=0.0, le=10.0, allow_inf_nan=False, description="Initial particle spacing [m].")
     scheme: Literal[tuple(SCHEMES)] = Field(  # type: ignore[valid-type]
         DEFAULT_SCHEME,
-        description="Preset the other fields default to: 'doring' (the default: the paper's scheme, cubic spline, "
-        "h = 1.3 dx, no density diffusion), 'doring_delta' (the same with delta-SPH, hydrostatic form: quieter "
-        "loads, for landing bodies) or 'wendland_delta' (Wendland C2, h = 2 dx, renormalised delta-SPH, tension "
+        description="Preset the other fields default to: 'doring_delta' (the default: the paper's scheme, cubic "
+        "spline, h = 1.3 dx, with delta-SPH in its hydrostatic form), 'doring' (the paper's scheme as published, "
+        "no density diffusion) or 'wendland_delta' (Wendland C2, h = 2 dx, renormalised delta-SPH, tension "
         "clipped: for waves; its body loads are not validated). docs/schemes.md.",
     )
     h_over_dx: float = Field(

@@ -9,9 +9,8 @@ from __future__ import annotations
 
 SCHEMES: dict[str, dict] = {
     # Doring, Oger, Alessandrini & Ferrant: cubic spline, h = 1.3 dx, no density diffusion,
-    # Monaghan viscosity, the Tait fluid allowed into tension. The default: its free-fall wedge
-    # converges to the Zhao-Faltinsen added-mass model (speed within 2.3 % RMS over 38 ms at
-    # dx = 2.5 mm, docs/schemes.md).
+    # Monaghan viscosity, the Tait fluid allowed into tension. Kept to reproduce the paper: its
+    # pressure is noisy (still tank 4.7 % off hydrostatic, the wedge's load 34 % noise at 5 mm).
     "doring": {
         "kernel": "cubic_spline",
         "h_over_dx": 1.3,
@@ -21,10 +20,10 @@ SCHEMES: dict[str, dict] = {
         "density_diffusion": False,
         "tension": "allowed",
     },
-    # The paper's scheme with delta-SPH (Molteni & Colagrossi 2009) in its hydrostatic form (the
-    # diffusion leaves rho0 g / c0^2 alone: Fourtakas et al. 2019). It damps the acoustic noise of
-    # body loads and the still tank's pressure; with walls in the diffusion its free-fall wedge
-    # converges to the added-mass model. Not yet the default: docs/schemes.md, next steps.
+    # The default: the paper's scheme with delta-SPH (Molteni & Colagrossi 2009) in its
+    # hydrostatic form (the diffusion leaves rho0 g / c0^2 alone: Fourtakas et al. 2019), wall
+    # particles included. It damps the acoustic noise of body loads and the still tank's pressure,
+    # and its free-fall wedge converges to the added-mass model (docs/schemes.md).
     "doring_delta": {
         "kernel": "cubic_spline",
         "h_over_dx": 1.3,
@@ -48,4 +47,4 @@ SCHEMES: dict[str, dict] = {
     },
 }
 
-DEFAULT_SCHEME = "doring"
+DEFAULT_SCHEME = "doring_delta"
