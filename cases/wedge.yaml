@@ -11,7 +11,7 @@ description: >
   t = 0.3527 s on the experiment's clock. The centre of gravity lies 2/3 of the wedge height
   above the keel; with the heel it sits at (keel_x + 0.01006, keel_z + 0.11503). The automatic sound speed
   is 10 x the entry speed, 34.6 m/s. On the default scheme (doring_delta) at dx = 5 mm (51 000
-  particles, 84 s on a 2-core AMD EPYC): load noise 19 %, 4 ms peak 1.12 x the added-mass
+  particles, 65-84 s on a 2-core AMD EPYC): load noise 19 %, 4 ms peak 1.12 x the added-mass
   model's at 0.376 s; at --set numerics.dx=0.0025 (198 000 particles, about 200 s on a 2-core
   Intel Xeon) noise 9 %, peak 1.04 x at 0.370 s, and the symmetric wedge's speed follows the
   added-mass model to 1.5 % RMS over 38 ms (docs/schemes.md).
