@@ -20,19 +20,19 @@ from ..run import execute
 from ..validation.references import ZHAO_FALTINSEN_30DEG, moving_average
 from ..validation.wedge_entry import fit_entry_coefficient, free_fall_entry
 
-CASE = Path(__file__).resolve().parents[2] / "cases" / "wedge.yaml"
+CASE = Path(__file__).resolve().parents[2] / "cases" / "wedge.yaml"  # the checkout's; a source tree is assumed
 MASS, V_RELEASE, GAP, G = 100.0, 3.402, 0.02, 9.81
 WINDOW = 0.038  # s after entry: the run ends at 0.392 s, before the chine's flow separation
 
 
-def symmetric_drop(run_dir: Path, dx: float, overrides: tuple[str, ...] = ()) -> dict:
+def symmetric_drop(run_dir: Path, dx: float, overrides: tuple[str, ...] = (), case_file: Path = CASE) -> dict:
     """Run the symmetric wedge at dx (plus `overrides`) and compare with the model: 3 ms peak over
     the model's, the RMS of the speed difference over the WINDOW after entry over the model's
     speed lost in it, the speed lost 20 ms after entry, the fitted coefficient, and
     tau = (2h - dx) / V, the time by which the fluid's top row (dx / 2 below the surface) feels the
     wedge's first particles (dx / 2 inside it) before the surfaces meet."""
     height = 0.3 * math.tan(math.radians(30))
-    case = load_case(CASE, [
+    case = load_case(case_file, [
         "bodies.wedge.angle_deg=0", f"bodies.wedge.position=[1.0,{0.62 + 2 * height / 3}]", f"numerics.dx={dx}",
         "time.t_end=0.392", "time.output_every=0.0226", "output.vtu=false", *overrides])
     summary = execute(case, run_dir, quiet=True, progress=False)

@@ -164,6 +164,8 @@ def fit_entry_coefficient(mass: float, entry_speed: float, tau: np.ndarray, spee
     tau, speed = np.asarray(tau, float), np.asarray(speed, float)
     if tau.size < 2 or tau.min() < 0.0 or tau.shape != speed.shape:
         raise ValueError("fit_entry_coefficient: tau must be >= 0 with at least two samples, one speed each")
+    if not (np.isfinite(tau).all() and np.isfinite(speed).all() and 0.0 < bounds[0] < bounds[1]):
+        raise ValueError(f"fit_entry_coefficient: needs finite tau and speed and 0 < bounds[0] < bounds[1] (got {bounds})")
     duration = float(tau.max())
     n = max(400, int(duration / 1e-5))
 
@@ -184,4 +186,7 @@ def fit_entry_coefficient(mass: float, entry_speed: float, tau: np.ndarray, spee
             lo, a, fa = a, b, fb
             b = lo + golden * (hi - lo)
             fb = misfit(b)
-    return 0.5 * (lo + hi)
+    best = 0.5 * (lo + hi)
+    if best - bounds[0] <= 2 * tol * best or bounds[1] - best <= 2 * tol * best:
+        raise ValueError(f"fit_entry_coefficient: the best C lies at a bound of {bounds}: widen them")
+    return best

@@ -141,7 +141,11 @@ def test_the_fitted_coefficient_recovers_the_model_s_own():
     """The fit inverts the model: a speed history made with C = 11.3 gives back 11.3. Add a
     force ringing at f = 50 Hz by +-100 % of the mean deceleration (the SPH force's ringing, where
     a fit of the force is off by up to 100 %): the speed moves by at most 1 / (2 pi f T) = 8.4 % of
-    the speed lost over T = 38 ms, which bounds the fit's error (measured 2.4 %)."""
+    the speed lost over T = 38 ms. That is the tolerance, not a strict bound on C (the speed lost
+    grows more slowly than C): measured 2.4 %. This ringing (a cosine force) carries no net
+    impulse; one that does (a sine force from entry on) moves the body, and the fit then reports
+    the C of that motion (+22 % here): it measures the motion's coefficient, not the force's mean.
+    A best C at a bound of the search, or a non-finite speed, is refused."""
     speed0 = 3.43
     s = free_fall_entry(MASS, 11.3, speed0, 0.038, RHO, G, n=20000)
     tau = np.linspace(0.0, 0.038, 200)
@@ -153,3 +157,7 @@ def test_the_fitted_coefficient_recovers_the_model_s_own():
         11.3, rel=1 / (2 * math.pi * 50.0 * 0.038))
     with pytest.raises(ValueError, match="tau"):
         fit_entry_coefficient(MASS, speed0, tau[:1], speed[:1])
+    with pytest.raises(ValueError, match="finite"):
+        fit_entry_coefficient(MASS, speed0, tau, np.full_like(speed, np.nan))
+    with pytest.raises(ValueError, match="bound"):
+        fit_entry_coefficient(MASS, speed0, tau, speed, RHO, G, bounds=(20.0, 40.0))
