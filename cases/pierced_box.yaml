@@ -17,7 +17,7 @@ description: >
   dx = 0.04). Flooded, the box is slightly heavier than the water its walls displace, so it
   slowly sinks. Numerics: the default (delta-SPH against the compressed layer a landing body leaves); c0 = 30
   m/s, below the automatic 63 m/s (10 x the free-fall speed over the depth), because at 63 m/s
-  the run stopped at t = 3.9 s with a pressure eruption near the paddle (README, "Waves"); at
+  the run stopped at t = 3.9 s with a pressure eruption near the paddle (docs/validation.md, "Floating bodies in waves"); at
   30 m/s the water pouring into the cavity reaches Mach 0.25 and the density deviates by up to
   15 % there, so this scene is an illustration, as in the seed, not a validation.
 tank: {length: 7.0, height: 4.0}

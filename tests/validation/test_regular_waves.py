@@ -15,8 +15,8 @@ def test_regular_waves_against_linear_theory(tmp_path):
     the paddle's own ramped motion (the two agree where the start-up transient has passed; at g4
     the transient still adds 3 % over 3-5 s), wavelength within 3 % of linear dispersion over
     3-5 s (whole periods of incident waves, before the beach's reflection), and the run reaches
-    its end with the waves breaking on the beach. Measured (README, "Waves"): H -1.7 % to +1.6 %,
-    L +1.6 %."""
+    its end with the waves breaking on the beach. Measured (docs/validation.md, "Regular waves
+    against Biésel"): H -1.7 % to +1.6 %, L +1.6 %."""
     summary, run = run_case(CASES / "regular_waves.yaml", tmp_path)
     assert summary["status"] == "completed"
     report, _, _ = run_wave_report(run, (3.0, 5.0), (7.0, 9.0))
