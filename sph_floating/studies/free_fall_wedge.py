@@ -18,10 +18,9 @@ import numpy as np
 from ..case.loading import load_case
 from ..run import execute
 from ..validation.references import ZHAO_FALTINSEN_30DEG, moving_average
-from ..validation.wedge_entry import fit_entry_coefficient, free_fall_entry
+from ..validation.wedge_entry import fit_entry_coefficient, free_fall_entry, wedge_drop
 
 CASE = Path(__file__).resolve().parents[2] / "cases" / "wedge.yaml"  # the checkout's; a source tree is assumed
-MASS, V_RELEASE, GAP, G = 100.0, 3.402, 0.02, 9.81
 WINDOW = 0.038  # s after entry: the run ends at 0.392 s, before the chine's flow separation
 
 
@@ -38,9 +37,9 @@ def symmetric_drop(run_dir: Path, dx: float, overrides: tuple[str, ...] = (), ca
     summary = execute(case, run_dir, quiet=True, progress=False)
     with h5py.File(run_dir / "run.h5") as f:
         t, az, vz = (f[f"bodies/wedge/{k}"][:] for k in ("time", "acceleration", "velocity"))
-    v_entry = math.sqrt(V_RELEASE**2 + 2 * G * GAP)
-    t_entry = case.time.start + (v_entry - V_RELEASE) / G
-    model = free_fall_entry(MASS, ZHAO_FALTINSEN_30DEG, v_entry, 0.05, n=20000)
+    drop = wedge_drop(case, "wedge")  # mass, entry speed and time from the case itself
+    v_entry, t_entry = drop.entry_speed, drop.entry_time
+    model = free_fall_entry(drop.mass, ZHAO_FALTINSEN_30DEG, v_entry, 0.05, drop.rho, drop.gravity, n=20000)
     _, smooth = moving_average(t, az[:, 1], 0.003)
     tt = np.linspace(0.0, WINDOW, 200)
     speed = -np.interp(t_entry + tt, t, vz[:, 1])
@@ -50,7 +49,7 @@ def symmetric_drop(run_dir: Path, dx: float, overrides: tuple[str, ...] = (), ca
         "speed_rms": float(np.sqrt(np.mean((speed - speed_model) ** 2)) / (v_entry - speed_model[-1])),
         "lost_20ms": v_entry - np.interp(0.02, tt, speed),
         "lost_model": lambda tau: v_entry + np.interp(tau, model["tau"], model["w"]),
-        "fitted_coefficient": fit_entry_coefficient(MASS, v_entry, tt, speed, case.fluid.density, G),
+        "fitted_coefficient": fit_entry_coefficient(drop.mass, v_entry, tt, speed, drop.rho, drop.gravity),
         "tau": (2 * case.numerics.h_over_dx - 1) * dx / v_entry,
         "v_entry": v_entry,
         "wall_s": summary["wall_time_s"],

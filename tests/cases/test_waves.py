@@ -43,8 +43,7 @@ def test_regular_waves_coarse_guard(tmp_path):
     errors are H +0.5 % to +4.6 % at g1-g4 and L +1.9 % (docs/validation.md, "Regular waves
     against Biésel"); bounds of twice that catch a broken paddle, transfer function, gauge or
     kernel (the cubic spline's over-damping, -3 % to -8 % here, stays inside them), and the first
-    harmonic at the paddle's frequency must
-    carry nearly all the signal."""
+    harmonic at the paddle's frequency must carry nearly all the signal."""
     run = _regular_wave_run(tmp_path, ["numerics.dx=0.02", "time.t_end=5.0"])
     report, target, _ = run_wave_report(run, (3.0, 5.0))
     assert np.all(np.abs(report["height_error"]) < 0.1), report["height_error"]
