@@ -116,16 +116,44 @@ def surface_elements(solid: Solid, dx: float, faces_fluid=None) -> SurfaceElemen
     return SurfaceElements(mids[keep], normals[keep], lengths[keep])
 
 
-def distance_to_segments(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distance from each point to the nearest of the segments a_k -> b_k (chunked)."""
+def distance_to_segments(pts: np.ndarray, a: np.ndarray, b: np.ndarray, cutoff: float | None = None) -> np.ndarray:
+    """Distance from each point to the nearest of the segments a_k -> b_k. With a cutoff, points
+    are taken in square cells of 16 cutoffs and measured against the segments that come within the
+    cutoff of their cell (points farther from every segment get inf), so a long outline costs in
+    proportion to its length, not to its length squared."""
     out = np.full(len(pts), np.inf)
-    ab = b - a
-    ab2 = np.maximum((ab**2).sum(1), 1e-300)
-    for s in range(0, len(pts), 2048):
-        p = pts[s : s + 2048, None, :]
-        t = np.clip(((p - a[None]) * ab[None]).sum(-1) / ab2[None], 0.0, 1.0)
-        d = p - (a[None] + t[..., None] * ab[None])
-        out[s : s + 2048] = np.sqrt((d**2).sum(-1)).min(1)
+    if len(pts) == 0 or len(a) == 0:
+        return out
+    if cutoff is None:
+        groups = [np.arange(len(pts))]
+    else:
+        keys = np.floor((pts - pts.min(0)) / (16.0 * cutoff)).astype(np.int64)
+        order = np.lexsort((keys[:, 1], keys[:, 0]))
+        change = np.nonzero(np.any(np.diff(keys[order], axis=0) != 0, axis=1))[0] + 1
+        groups = np.split(order, change)
+    lo_seg, hi_seg = np.minimum(a, b), np.maximum(a, b)
+    for group in groups:
+        sa, sb = a, b
+        if cutoff is not None:
+            p = pts[group]
+            lo, hi = p.min(0) - cutoff, p.max(0) + cutoff
+            near = ((hi_seg >= lo) & (lo_seg <= hi)).all(1)
+            if not near.any():
+                continue
+            sa, sb = a[near], b[near]
+        ab = sb - sa
+        ab2 = np.maximum((ab**2).sum(1), 1e-300)
+        # pair arrays of about 2**22 elements per chunk, whatever the number of segments
+        step = max(1, min(len(group), 2**22 // len(sa)))
+        for s in range(0, len(group), step):
+            idx = group[s : s + step]
+            p = pts[idx][:, None, :]
+            t = np.clip(((p - sa[None]) * ab[None]).sum(-1) / ab2[None], 0.0, 1.0)
+            d = p - (sa[None] + t[..., None] * ab[None])
+            dist = np.sqrt((d**2).sum(-1)).min(1)
+            if cutoff is not None:
+                dist[dist > cutoff] = np.inf
+            out[idx] = dist
     return out
 
 
@@ -172,7 +200,7 @@ def boundary_layers(solid: Solid, dx: float, n_layers: int, faces_fluid=None) ->
             cand.append(p + s[:, None] * t - depth * normal)
     cand = np.concatenate(cand)
     cand = cand[solid.contains(cand)]
-    dist = distance_to_segments(cand, seg_a, seg_b)
+    dist = distance_to_segments(cand, seg_a, seg_b, cutoff=(n_layers + 1) * dx)
     keep = (dist > 0.3 * dx) & (dist < (n_layers + 0.2) * dx)
     cand, dist = cand[keep], dist[keep]
     # shallowest first, so the rows next to the surface win where rows of two edges overlap

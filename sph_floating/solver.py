@@ -37,6 +37,9 @@ class FluidSystem:
         self.alpha = num.viscosity_alpha
         self.kernel = KERNELS[num.kernel]
         self.clip_tension = num.tension == "clipped"
+        # body surface pressure: Shepard's denominator, or floored at a fully wetted wall's sum
+        # of W (half the plane at number density 1 / dx^2), so empty support counts as p = 0
+        self.surface_wsum_floor = 0.5 / s.dx**2 if num.body_pressure == "half_space" else 0.0
         self.delta = num.delta or 0.0
         self.grad_rho = fk.NO_GRADIENT
         self.renormalise = False
@@ -100,7 +103,7 @@ class FluidSystem:
         n = len(points)
         p0, r, wsum = np.zeros(n), np.zeros((n, 2)), np.zeros(n)
         fk.extrapolation_terms(np.ascontiguousarray(points), 0, *self.neighbours.for_points(self.x, points), self.x, self.rho,
-                               self.p, self.scene.h, self.kernel, *self.gravity, p0, r, wsum)
+                               self.p, self.scene.h, self.kernel, *self.gravity, self.surface_wsum_floor, p0, r, wsum)
         return p0, r, wsum
 
     # --- diagnostics -------------------------------------------------------------------------

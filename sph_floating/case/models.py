@@ -80,8 +80,9 @@ class Numerics(Model):
         DEFAULT_SCHEME,
         description="Preset the other fields default to: 'doring_delta' (the default: the paper's scheme, cubic "
         "spline, h = 1.3 dx, with delta-SPH in its hydrostatic form), 'doring' (the paper's scheme as published, "
-        "no density diffusion) or 'wendland_delta' (Wendland C2, h = 2 dx, renormalised delta-SPH, tension "
-        "clipped: for waves; its body loads are not validated). docs/schemes.md.",
+        "no density diffusion) or 'wendland_delta' "
+        "(Wendland C2, h = 2 dx, renormalised delta-SPH, tension clipped, half-space body pressure: for "
+        "waves). docs/schemes.md.",
     )
     h_over_dx: float = Field(
         None, ge=1.0, le=2.5,
@@ -111,6 +112,13 @@ class Numerics(Model):
         "falls below rho0 (the paper's model). 'clipped': fluid density is floored at rho0, so the gauge "
         "pressure is never negative (spray that the continuity equation stretches below rho0 stays at "
         "atmospheric pressure). Default: from the scheme.",
+    )
+    body_pressure: Literal["shepard", "half_space"] = Field(
+        None, description="Pressure at a body's surface points, from which its load is integrated. "
+        "'shepard': sum_f p_f W / sum_f W, the fluid's mean around the point, also where fluid covers only part "
+        "of its kernel support (the wetted edge, a spray root). 'half_space': sum_f p_f W / max(sum_f W, "
+        "1 / (2 dx^2)), the denominator floored at a fully wetted wall's kernel sum, so that support the fluid "
+        "leaves empty counts as air at zero pressure. Default: from the scheme.",
     )
     wall_layers: int | None = Field(
         None, ge=1, le=10,

@@ -9,8 +9,9 @@ from __future__ import annotations
 
 SCHEMES: dict[str, dict] = {
     # Doring, Oger, Alessandrini & Ferrant: cubic spline, h = 1.3 dx, no density diffusion,
-    # Monaghan viscosity, the Tait fluid allowed into tension. Kept to reproduce the paper: its
-    # pressure is noisy (still tank 4.7 % off hydrostatic, the wedge's load 34 % noise at 5 mm).
+    # Monaghan viscosity, the Tait fluid allowed into tension, Shepard's mean for the body's
+    # surface pressure. Kept to reproduce the paper: its pressure is noisy (still tank 4.7 % off
+    # hydrostatic, the wedge's load 34 % noise at 5 mm).
     "doring": {
         "kernel": "cubic_spline",
         "h_over_dx": 1.3,
@@ -19,11 +20,14 @@ SCHEMES: dict[str, dict] = {
         "viscosity_alpha": 0.02,
         "density_diffusion": False,
         "tension": "allowed",
+        "body_pressure": "shepard",
     },
     # The default: the paper's scheme with delta-SPH (Molteni & Colagrossi 2009) in its
     # hydrostatic form (the diffusion leaves rho0 g / c0^2 alone: Fourtakas et al. 2019), wall
     # particles included. It damps the acoustic noise of body loads and the still tank's pressure,
-    # and its free-fall wedge converges to the added-mass model (docs/schemes.md).
+    # and its free-fall wedge converges to the added-mass model (docs/schemes.md). (The half-space
+    # body pressure halves its main-job noise but leaves its wedge 5-8 % short of the model's
+    # speed loss at 2.5 mm: docs/schemes.md, "Body surface pressure".)
     "doring_delta": {
         "kernel": "cubic_spline",
         "h_over_dx": 1.3,
@@ -32,10 +36,12 @@ SCHEMES: dict[str, dict] = {
         "viscosity_alpha": 0.02,
         "density_diffusion": {"delta": 0.1, "form": "hydrostatic"},
         "tension": "allowed",
+        "body_pressure": "shepard",
     },
     # Wendland C2 at h = 2 dx with the renormalised delta-SPH and tension clipped: gravity waves
-    # within 2 % of linear theory and a hydrostatic still tank, but the tension clip over-predicts
-    # body loads (the free-fall wedge loses 1.8 x the model's speed in 20 ms: docs/schemes.md).
+    # within 2 % of linear theory and a hydrostatic still tank. With Shepard's surface pressure
+    # its free-fall wedge lost 1.8 x the model's speed in 20 ms; with the half-space sum it follows
+    # the model (docs/schemes.md, "Body surface pressure").
     "wendland_delta": {
         "kernel": "wendland_c2",
         "h_over_dx": 2.0,
@@ -44,6 +50,7 @@ SCHEMES: dict[str, dict] = {
         "viscosity_alpha": 0.005,
         "density_diffusion": {"delta": 0.1, "form": "renormalised"},
         "tension": "clipped",
+        "body_pressure": "half_space",
     },
 }
 

@@ -305,19 +305,22 @@ def count_nonfinite(a):
 
 
 @njit(parallel=True, cache=True)
-def extrapolation_terms(tx, row0, nbr, n_nbr, x, rho, p, h, kernel, gx, gz, out_p0, out_r, out_wsum):
+def extrapolation_terms(tx, row0, nbr, n_nbr, x, rho, p, h, kernel, gx, gz, wsum_floor, out_p0, out_r, out_wsum):
     """The two parts of the wall pressure at target points, split so that a body's acceleration
     can be treated implicitly:  p_t = p0_t - a_t . R_t  with
-        p0_t = [sum_f p_f W_tf + g . sum_f rho_f (x_t - x_f) W_tf] / sum_f W_tf
-        R_t  = sum_f rho_f (x_t - x_f) W_tf / sum_f W_tf
-    (target t: row row0 + t of the lists)."""
+        S_t  = max(sum_f W_tf, wsum_floor)
+        p0_t = [sum_f p_f W_tf + g . sum_f rho_f (x_t - x_f) W_tf] / S_t
+        R_t  = sum_f rho_f (x_t - x_f) W_tf / S_t
+    wsum_floor = 0: Shepard's mean; 1 / (2 dx^2), a fully wetted wall's sum: support left empty
+    by the fluid counts as air at p = 0 (target t: row row0 + t of the lists)."""
     for t in prange(tx.shape[0]):
         wsum, pw, rwx, rwz = _fluid_sums(row0 + t, tx[t, 0], tx[t, 1], nbr, n_nbr, x, rho, p, h, kernel)
         out_wsum[t] = wsum
         if wsum > 0.0:
-            out_r[t, 0] = rwx / wsum
-            out_r[t, 1] = rwz / wsum
-            out_p0[t] = (pw + gx * rwx + gz * rwz) / wsum
+            s = max(wsum, wsum_floor)
+            out_r[t, 0] = rwx / s
+            out_r[t, 1] = rwz / s
+            out_p0[t] = (pw + gx * rwx + gz * rwz) / s
         else:
             out_r[t, 0] = 0.0
             out_r[t, 1] = 0.0

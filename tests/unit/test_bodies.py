@@ -3,6 +3,7 @@ scene, fluid found inside a body."""
 
 import math
 
+import numpy as np
 import pytest
 
 from sph_floating.case.loading import validate_case
@@ -78,3 +79,20 @@ def test_fluid_inside_a_body_is_reported_with_its_depth():
     assert seen["checks_with_fluid_inside"] == 1
     assert seen["max_depth_over_dx"] == pytest.approx(0.3, abs=1e-9)
     assert diagnostics.flagged[0] and "0.30 dx below its surface" in diagnostics.warnings[0]
+
+
+def test_distance_to_segments_with_a_cutoff_matches_the_full_search():
+    """The cell-by-cell search used for body and beach particles returns the exact distance
+    wherever it is within the cutoff and inf elsewhere, for points spread far beyond it."""
+    from sph_floating.geometry import distance_to_segments
+
+    rng = np.random.default_rng(3)
+    a = rng.uniform(0.0, 10.0, (400, 2))
+    b = a + rng.normal(0.0, 0.05, (400, 2))
+    pts = rng.uniform(-1.0, 11.0, (5000, 2))
+    full = distance_to_segments(pts, a, b)
+    cut = distance_to_segments(pts, a, b, cutoff=0.2)
+    near = full <= 0.2
+    assert 100 < near.sum() < len(pts) - 100  # both sides of the cutoff are exercised
+    np.testing.assert_array_equal(cut[near], full[near])
+    assert np.isinf(cut[~near]).all()

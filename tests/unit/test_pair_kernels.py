@@ -124,8 +124,37 @@ def test_wall_pressure_extrapolation_is_exact_on_a_linear_pressure(name, wall_ac
     assert np.allclose(out_p, exact, rtol=0.0, atol=1e-10 * RHO0 * 9.81 * 0.12)
     # the split form the body coupling uses gives the same pressure: p = p0_t - a_t . R_t
     p_still, r, _ = np.zeros(len(targets)), np.zeros((len(targets), 2)), np.zeros(len(targets))
-    fk.extrapolation_terms(targets, nf, *lists.args, everything, rho, p, H, KERNELS[name], *GRAVITY, p_still, r, wsum)
+    fk.extrapolation_terms(targets, nf, *lists.args, everything, rho, p, H, KERNELS[name], *GRAVITY, 0.0, p_still, r, wsum)
     assert np.allclose(p_still - (a_t * r).sum(1), out_p, rtol=0.0, atol=1e-10 * RHO0 * 9.81 * 0.12)
+
+
+@pytest.mark.parametrize("name", list(KERNELS))
+def test_half_space_surface_pressure_counts_empty_support_as_air(name):
+    """Uniform pressure p in a lattice block, targets on its bottom edge, dx / 2 below the first row
+    (where a wetted wall's surface lies).
+    Shepard's mean gives p everywhere the fluid reaches. The half-space sum, floored at a wetted
+    wall's 1 / (2 dx^2), gives p along the wetted wall to the lattice's partition of unity (its
+    half-plane sum is 0.4966-0.5005 / dx^2 at h = 1.3 dx for both kernels), falls to about p / 2 at
+    the block's corner, where a quarter of the support is filled, and to 0 past it."""
+    x = lattice(nx=30, nz=8)
+    nf = len(x)
+    h = 1.3 * DX
+    xs = np.array([15.0, 0.0, 0.0 - 1.5]) * DX  # mid-wall, at the corner, 1.5 dx past the corner
+    targets = np.ascontiguousarray(np.column_stack([xs, np.zeros(3)]))
+    p = np.full(nf, 1000.0)
+    rho = np.full(nf, RHO0)
+    # the rows the body coupling uses: the targets against every fluid particle (solver.pressure_terms)
+    rows = lists_over(x).for_points(x, targets)
+    got = {}
+    for label, floor in (("shepard", 0.0), ("half_space", 0.5 / DX**2)):
+        p0, r, wsum = np.zeros(3), np.zeros((3, 2)), np.zeros(3)
+        # no gravity: the uniform pressure alone
+        fk.extrapolation_terms(targets, 0, *rows, x, rho, p, h, KERNELS[name], 0.0, 0.0, floor, p0, r, wsum)
+        got[label] = p0
+    assert np.allclose(got["shepard"][:2], 1000.0, rtol=1e-12)
+    assert abs(got["half_space"][0] / 1000.0 - 1.0) < 0.01
+    assert 0.35 < got["half_space"][1] / 1000.0 < 0.65
+    assert got["half_space"][2] < 0.05 * 1000.0
 
 
 @pytest.mark.parametrize("name", list(KERNELS))

@@ -14,7 +14,7 @@ from sph_floating.report import scheme_line
 
 from ..conftest import small_tank
 
-FIELDS = ("kernel", "h_over_dx", "cfl", "force_cfl", "viscosity_alpha", "density_diffusion", "tension")
+FIELDS = ("kernel", "h_over_dx", "cfl", "force_cfl", "viscosity_alpha", "density_diffusion", "tension", "body_pressure")
 
 
 @pytest.mark.parametrize("name", list(SCHEMES))
