@@ -242,6 +242,14 @@ class PolygonShape(Model):
         return [tuple(v) for v in self.vertices_xz]
 
 
+def _outline_length(shape) -> float:
+    """Length of a body shape's outline (both rectangles of a pierced box) [m]."""
+    if isinstance(shape, PiercedBoxShape):
+        return 2.0 * (shape.outer_width + shape.outer_height + shape.inner_width + shape.inner_height)
+    pts = shape.vertices_xz if isinstance(shape, PolygonShape) else shape.vertices()
+    return sum(math.dist(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts)))
+
+
 Shape = Annotated[WedgeShape | BoxShape | PiercedBoxShape | PolygonShape, Field(discriminator="kind")]
 
 
@@ -400,6 +408,8 @@ class Case(Model):
             raise ValueError(f"time.t_end: {self.time.t_end} must be greater than time.start {self.time.start}")
         n_est = sum((b.x[1] - b.x[0]) * (b.z[1] - b.z[0]) for b in self.fluid.blocks) / dx**2
         n_est += 2 * (L + 2 * H) / dx * 3
+        for body in (self.bodies or {}).values():
+            n_est += 3 * _outline_length(body.shape) / dx  # its layers of boundary particles
         if n_est > MAX_PARTICLES:
             raise ValueError(
                 f"numerics.dx: {dx} asks for about {n_est:.3g} particles, more than the limit {MAX_PARTICLES}"

@@ -50,6 +50,9 @@ time: {t_end: 0.1, output_every: 0.05}
     (BASE, ["fluid.sound_speed=fast"], "fluid.sound_speed"),
     (BASE, ["time.t_end=nan"], "time.t_end"),
     (BASE, ["numerics.dx=1e-6"], "more than the limit"),
+    # a body's boundary layers count too: 3 x 2000 m of outline / 1 mm is 6e6 particles
+    (BASE + "bodies: {b: {shape: {kind: box, width: 1000.0, height: 0.05}, density: 500.0, position: [0.5, 0.3]}}\n",
+     ["numerics.dx=0.001"], "more than the limit"),
     (BASE + "extra: &a [1, 2]\nmore: *a\n", [], "aliases"),
 ])
 def test_bad_input_exits_2_with_path(tmp_path, capsys, text, sets, expected):
