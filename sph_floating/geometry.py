@@ -131,7 +131,7 @@ def distance_to_segments(pts: np.ndarray, a: np.ndarray, b: np.ndarray, cutoff: 
         order = np.lexsort((keys[:, 1], keys[:, 0]))
         change = np.nonzero(np.any(np.diff(keys[order], axis=0) != 0, axis=1))[0] + 1
         groups = np.split(order, change)
-    lo_seg, hi_seg = np.minimum(a, b), np.maximum(a, b)
+        lo_seg, hi_seg = np.minimum(a, b), np.maximum(a, b)
     for group in groups:
         sa, sb = a, b
         if cutoff is not None:

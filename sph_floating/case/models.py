@@ -246,7 +246,7 @@ def _outline_length(shape) -> float:
     """Length of a body shape's outline (both rectangles of a pierced box) [m]."""
     if isinstance(shape, PiercedBoxShape):
         return 2.0 * (shape.outer_width + shape.outer_height + shape.inner_width + shape.inner_height)
-    pts = shape.vertices_xz if isinstance(shape, PolygonShape) else shape.vertices()
+    pts = shape.vertices()
     return sum(math.dist(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts)))
 
 
