@@ -15,11 +15,12 @@ description: >
   tank's length (0.17 m) as the box sinks in; the box sinks below its equilibrium in its first
   heave and the opening takes in water from t = 1.3 s (about 740 kg/m inside by t = 6 s at
   dx = 0.04). Flooded, the box is slightly heavier than the water its walls displace, so it
-  slowly sinks. Numerics: the default (delta-SPH against the compressed layer a landing body leaves); c0 = 30
-  m/s, below the automatic 63 m/s (10 x the free-fall speed over the depth), because at 63 m/s
-  the run stopped at t = 3.9 s with a pressure eruption near the paddle (docs/validation.md, "Floating bodies in waves"); at
-  30 m/s the water pouring into the cavity reaches Mach 0.25 and the density deviates by up to
-  15 % there, so this scene is an illustration, as in the seed, not a validation.
+  slowly sinks. Numerics: the default (delta-SPH against the compressed layer a landing body leaves,
+  the half-space body pressure); c0 = 30 m/s, below the automatic 77 m/s (100 x the flat bottom's
+  entry speed, 0.77 m/s: docs/method.md), because at 63 m/s the run stopped at t = 3.9 s with a
+  pressure eruption near the paddle (docs/validation.md, "Floating bodies in waves"); at 30 m/s
+  the water pouring into the cavity reaches Mach 0.26 and the density deviates by up to 18 % there
+  (84 s on a 2-core AMD EPYC), so this scene is an illustration, as in the seed, not a validation.
 tank: {length: 7.0, height: 4.0}
 fluid:
   density: 1000.0

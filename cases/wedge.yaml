@@ -10,11 +10,13 @@ description: >
   from 0.61 m: V = sqrt(2 g 0.59) = 3.402 m/s at t = sqrt(2 0.59 / g) = 0.3468 s; entry is at
   t = 0.3527 s on the experiment's clock. The centre of gravity lies 2/3 of the wedge height
   above the keel; with the heel it sits at (keel_x + 0.01006, keel_z + 0.11503). The automatic sound speed
-  is 10 x the entry speed, 34.6 m/s. On the default scheme (doring_delta) at dx = 5 mm (51 000
-  particles, 65-84 s on a 2-core AMD EPYC): load noise 19 %, 4 ms peak 1.12 x the added-mass
-  model's at 0.376 s; at --set numerics.dx=0.0025 (198 000 particles, about 200 s on a 2-core
-  Intel Xeon) noise 9 %, peak 1.04 x at 0.370 s, and the symmetric wedge's speed follows the
-  added-mass model to 1.5 % RMS over 38 ms (docs/schemes.md).
+  is 10 x the speed at which the wetted surface spreads on the flatter (25 deg) side at the entry
+  speed V = 3.459 m/s, Wagner's pi V / (2 tan 25 deg): 116.5 m/s. On the default scheme
+  (doring_delta, half-space body pressure) at dx = 5 mm (51 000 particles, 2 950 steps, about
+  100 s on a 2-core AMD EPYC): load noise 13 %, 4 ms peak 1.09 x the added-mass model's at
+  0.3707 s, speed lost 20 / 40 ms after entry 0.66 / 1.41 m/s (model 0.60 / 1.38). Two warnings
+  remain: the jets along the wedge reach Mach 0.18 (Wagner's jet runs at about twice the
+  spreading speed) and one particle's density 3.3 % off rho0 (docs/schemes.md).
 tank: {length: 2.0, height: 1.0}
 fluid:
   density: 1000.0

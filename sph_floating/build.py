@@ -93,8 +93,9 @@ def estimate_speed(case: Case) -> float:
     """Largest expected flow speed: the Ritter front of a collapsing column, 2 sqrt(g H), where a
     block has a free vertical face; else the free-fall speed over the depth, sqrt(2 g h), above
     the orbital speed of waves that do not break (and 10 x it keeps the hydrostatic density within
-    0.5 % of rho0); the paddle's peak speed; each body's initial speed plus its free-fall speed
-    down to the water."""
+    0.5 % of rho0); the paddle's peak speed; each body's speed when its lowest point reaches the
+    water and, for a body entering from above, the speed its wetted surface spreads at
+    (`wetting_speed`)."""
     g = case.fluid.gravity
     depth = max(b.z[1] - b.z[0] for b in case.fluid.blocks)
     water_top = max(b.z[1] for b in case.fluid.blocks)
@@ -105,24 +106,66 @@ def estimate_speed(case: Case) -> float:
         target = wave_target(case.wavemaker, depth, max(g, 1e-9))
         speed = max(speed, target.amplitude * target.omega)
     for body in (case.bodies or {}).values():
+        if body.motion == "fixed":
+            continue
+        keel = body_keel(body)
         if body.motion == "prescribed":
             u = math.hypot(*body.prescribed.velocity)
+            sinking = body.prescribed.velocity[1] < 0.0
         else:
             # the speed at which its lowest point reaches the water: sqrt(U^2 + 2 g fall)
-            fall = max(0.0, body_lowest_z(body) - water_top)
+            fall = max(0.0, keel.z - water_top)
             u = math.sqrt(body.velocity[0] ** 2 + body.velocity[1] ** 2 + 2.0 * g * fall)
+            sinking = body.velocity[1] < 0.0 or (fall > 0.0 and g > 0.0)
         speed = max(speed, u)
+        over_water = any(b.x[0] <= keel.x <= b.x[1] for b in case.fluid.blocks)
+        if sinking and over_water and keel.z >= water_top:
+            speed = max(speed, wetting_speed(u, keel.deadrise))
     return max(speed, 1e-3)
 
 
-def body_lowest_z(body) -> float:
-    """Height of the lowest point of a body's outline at its initial position and angle."""
+def wetting_speed(entry_speed: float, deadrise: float) -> float:
+    """Speed at which the wetted surface of a body entering calm water at `entry_speed` spreads:
+    Wagner's dc/dt = pi V / (2 tan beta) at the keel's deadrise beta, at most 10 V.
+
+    With c0 = 10 dc/dt the spray root's pressure, rho (dc/dt)^2 / 2, compresses the water by
+    0.5 % (the Mach 0.1 rule's M^2 / 2). No impact pressure exceeds the water hammer rho c0 V,
+    which compresses it by V / c0: so c0 = 100 V, the cap, bounds flatter bottoms (beta < 9 deg,
+    where Wagner's dc/dt diverges) at 1 % without a floor on beta."""
+    tan_beta = math.tan(deadrise)
+    if tan_beta * 10.0 <= 0.5 * math.pi:
+        return 10.0 * entry_speed
+    return 0.5 * math.pi * entry_speed / tan_beta
+
+
+@dataclass(frozen=True)
+class Keel:
+    """A body's lowest point at its initial position and angle, and the deadrise there: the
+    smaller angle to the horizontal [rad] of the two outline edges that meet at it (0 for a flat
+    bottom)."""
+
+    x: float
+    z: float
+    deadrise: float
+
+
+def body_keel(body) -> Keel:
     from .components.body import body_solid, mass_properties
     from .geometry import rotation
 
     cog = mass_properties(body).cog_shape
     rot = rotation(math.radians(body.angle_deg))
-    return min(float(((piece - cog) @ rot.T)[:, 1].min()) for piece in body_solid(body).pieces) + body.position[1]
+    pieces = [(piece - cog) @ rot.T + np.asarray(body.position) for piece in body_solid(body).pieces]
+    piece = min(pieces, key=lambda p: p[:, 1].min())
+    k = int(np.argmin(piece[:, 1]))
+    low = piece[k]
+    deadrise = min(math.atan2(nb[1] - low[1], abs(nb[0] - low[0])) for nb in (piece[k - 1], piece[(k + 1) % len(piece)]))
+    return Keel(float(low[0]), float(low[1]), deadrise)
+
+
+def body_lowest_z(body) -> float:
+    """Height of the lowest point of a body's outline at its initial position and angle."""
+    return body_keel(body).z
 
 
 def tank_walls(case: Case, dx: float, n: int) -> np.ndarray:

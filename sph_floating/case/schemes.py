@@ -25,10 +25,11 @@ SCHEMES: dict[str, dict] = {
     },
     # The default: the paper's scheme with delta-SPH (Molteni & Colagrossi 2009) in its
     # hydrostatic form (the diffusion leaves rho0 g / c0^2 alone: Fourtakas et al. 2019), wall
-    # particles included. It damps the acoustic noise of body loads and the still tank's pressure,
-    # and its free-fall wedge converges to the added-mass model (docs/schemes.md). (The half-space
-    # body pressure halves its main-job noise but leaves its wedge 5-8 % short of the model's
-    # speed loss at 2.5 mm: docs/schemes.md, "Body surface pressure".)
+    # particles included, and the half-space body pressure: a body's load is what the fluid in
+    # reach gives, support it leaves empty counting as air (Shepard's mean stretched a wedge's
+    # wetted length by up to 2h: 1.15 x the momentum the fluid lost in a wedge's first 20 ms).
+    # With the automatic c0 of an entering body (build.wetting_speed) its wedges follow the
+    # added-mass model (docs/schemes.md, "The default's body pressure and the entry's c0").
     "doring_delta": {
         "kernel": "cubic_spline",
         "h_over_dx": 1.3,
@@ -37,7 +38,7 @@ SCHEMES: dict[str, dict] = {
         "viscosity_alpha": 0.02,
         "density_diffusion": {"delta": 0.1, "form": "hydrostatic"},
         "tension": "allowed",
-        "body_pressure": "shepard",
+        "body_pressure": "half_space",
         "wall_tension": "clipped",
     },
     # Wendland C2 at h = 2 dx with the renormalised delta-SPH and tension clipped: gravity waves

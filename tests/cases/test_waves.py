@@ -77,5 +77,9 @@ def test_box_in_waves_turns_to_45_degrees_then_rides_the_waves(tmp_path):
         t, angle = f["bodies/box/time"][:], np.degrees(f["bodies/box/angle"][:])
     before = (t > t_front - 1.1) & (t <= t_front)  # one roll period (1.1 s)
     assert abs(angle[before].mean() - 45.0) < 3.0, angle[before].mean()
-    first_swing = angle[t < 2.0].max() - 45.0
+    # when it leaves its unstable upright start depends on what kicks it (pressure noise), so the
+    # first swing is found, not timed: from the first crossing of 45 deg to the next
+    over = int(np.argmax(angle > 45.0))
+    back = over + int(np.argmax(angle[over:] < 45.0))
+    first_swing = angle[over:back].max() - 45.0
     assert np.abs(angle[before] - 45.0).max() < 0.5 * first_swing

@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from sph_floating.build import body_lowest_z, estimate_speed
+from sph_floating.build import body_keel, body_lowest_z, estimate_speed
 from sph_floating.case.loading import case_to_yaml, validate_case
 from sph_floating.case.models import Numerics
 from sph_floating.case.schemes import DEFAULT_SCHEME, SCHEMES
@@ -84,16 +84,26 @@ def test_validate_names_the_scheme_and_marks_what_differs():
 
 
 def test_automatic_sound_speed_uses_the_speed_of_the_body_s_lowest_point_at_the_water():
-    """A wedge released 0.05 m above the water (keel) at 4 m/s reaches it at sqrt(16 + 2 g 0.05);
-    its centre of gravity, higher up, does not count."""
+    """A wedge released 0.05 m above the water (keel) at 4 m/s reaches it at V = sqrt(16 + 2 g 0.05);
+    its centre of gravity, higher up, does not count. Away from the water (a block elsewhere)
+    that speed is the estimate; over the water its wetted surface spreads at Wagner's
+    pi V / (2 tan 30 deg), and a flat bottom's at the cap, 10 V."""
     deadrise, breadth = 30.0, 0.4
     height = 0.5 * breadth * math.tan(math.radians(deadrise))
     keel = 0.3 + 0.05
     data = small_tank(bodies={"w": {"shape": {"kind": "wedge", "deadrise_deg": deadrise, "breadth": breadth},
                                     "mass": 10.0, "position": [1.0, keel + 2 * height / 3], "velocity": [0.0, -4.0]}})
     case = validate_case(data)
+    entry = math.sqrt(16.0 + 2 * 9.81 * 0.05)
     assert body_lowest_z(case.bodies["w"]) == pytest.approx(keel, abs=1e-12)
-    assert estimate_speed(case) == pytest.approx(math.sqrt(16.0 + 2 * 9.81 * 0.05), rel=1e-12)
-    # heeled by 10 deg, the lowest point is a deck corner or the keel, whichever is lower
+    assert body_keel(case.bodies["w"]).deadrise == pytest.approx(math.radians(deadrise), abs=1e-12)
+    assert estimate_speed(case) == pytest.approx(0.5 * math.pi * entry / math.tan(math.radians(deadrise)), rel=1e-12)
+    aside = validate_case({**data, "fluid": {**data["fluid"], "blocks": [{"x": [0.0, 0.5], "z": [0.0, 0.3]}]}})
+    assert estimate_speed(aside) == pytest.approx(entry, rel=1e-12)
+    flat = validate_case({**data, "bodies": {"w": {**data["bodies"]["w"], "shape": {"kind": "box", "width": 0.2, "height": 0.1},
+                                                   "position": [1.0, keel + 0.05]}}})
+    assert body_keel(flat.bodies["w"]).deadrise == 0.0
+    assert estimate_speed(flat) == pytest.approx(10.0 * entry, rel=1e-12)
+    # heeled by 80 deg, the lowest point is a deck corner or the keel, whichever is lower
     heeled = validate_case({**data, "bodies": {"w": {**data["bodies"]["w"], "angle_deg": 80.0}}})
     assert body_lowest_z(heeled.bodies["w"]) < keel
