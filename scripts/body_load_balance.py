@@ -1,8 +1,10 @@
 #!/usr/bin/env python
 """Where a body's load comes from: the symmetric free-fall wedge's fluid impulse, per way of
-taking it, against the added-mass model (Zhao & Faltinsen's C = 14.1).
+taking it, against the added-mass model (Zhao & Faltinsen's C = 14.1); or any case's body, its
+mean load over a window.
 
     python scripts/body_load_balance.py --dx 0.005 [--set numerics.body_pressure=half_space ...]
+    python scripts/body_load_balance.py --case CASE.yaml --body NAME --window 3 8.8 [--set ...]
 
 Every step it takes the wedge's vertical fluid force three ways, from the same state:
   half-space  the surface pressure with the half-space denominator (numerics.body_pressure)
@@ -11,7 +13,8 @@ Every step it takes the wedge's vertical fluid force three ways, from the same s
               (kernels.fluid.wall_reaction): the load that conserves momentum with the fluid
 and prints their impulses from 3 ms before the entry to 5/10/20/38 ms after it, the model's, and
 the run's own (the form the case names, which moves the wedge). A surface load far from the
-reaction gives the body momentum the fluid did not lose.
+reaction gives the body momentum the fluid did not lose. With --case, the same three loads (both
+components) on the named body, averaged over the window: e.g. a floating box's wave drift force.
 
 Then, every 4 ms after the entry, where the fluid lies against the wetted surface: over the surface
 points between 0.15 and 0.6 of Wagner's half-width c = (pi / 2) z / tan(beta), the mean of Shepard's
@@ -42,9 +45,11 @@ WINDOWS = (0.005, 0.010, 0.020, 0.038)  # s after the entry
 class LoadRecorder:
     """Each step, the wedge's vertical fluid force: as used, half-space, Shepard, reaction."""
 
-    def __init__(self, sim: Simulation):
+    def __init__(self, sim: Simulation, body: str | None = None):
         self.sim = sim
-        self.body = sim.bodies.bodies[0]
+        names = [b.name for b in sim.bodies.bodies]
+        self.index = names.index(body) if body else 0
+        self.body = sim.bodies.bodies[self.index]
         scene = sim.scene
         self.floors = (0.5 / scene.dx**2, 0.0)
         self.kernel = KERNELS[scene.case.numerics.kernel]
@@ -55,14 +60,14 @@ class LoadRecorder:
         self.drop = wedge_drop(case, self.body.name)
         self.level = max(b.z[1] for b in case.fluid.blocks)
 
-    def surface_force(self, floor: float) -> float:
-        sim, body, system = self.sim, self.body, self.sim.system
+    def surface_force(self, floor: float) -> np.ndarray:
+        sim, body, system, k = self.sim, self.body, self.sim.system, self.index
         c = sim.bodies
-        pos, normal = body.surface_world(c.q[0])
-        _, _, acc = body.kinematics(body.surf_mid, c.q[0], c.qdot[0], c.qddot[0])
+        pos, normal = body.surface_world(c.q[k])
+        _, _, acc = body.kinematics(body.surf_mid, c.q[k], c.qdot[k], c.qddot[k])
         p0, r, _ = system.pressure_terms(pos, floor)
         p = p0 - (acc * r).sum(1)
-        return float(-(normal[:, 1] * p * body.surf_length).sum())
+        return -(normal * (p * body.surf_length)[:, None]).sum(0)
 
     def standoff(self, t_entry: float, level: float, deadrise_deg: float) -> None:
         """Kernel sum and nearest-fluid distance over mid-wetted surface points, every 4 ms."""
@@ -70,8 +75,8 @@ class LoadRecorder:
         tau = sim.t - t_entry
         if tau < 0.004 or (self.contact and tau < self.contact[-1][0] + 0.004):
             return
-        pos, normal = body.surface_world(sim.bodies.q[0])
-        centre = sim.bodies.q[0, 0]
+        pos, normal = body.surface_world(sim.bodies.q[self.index])
+        centre = sim.bodies.q[self.index, 0]
         half_width = 0.5 * np.pi * (level - pos[:, 1].min()) / np.tan(np.radians(deadrise_deg))
         off = np.abs(pos[:, 0] - centre)
         pick = (off > 0.15 * half_width) & (off < 0.6 * half_width) & (pos[:, 1] < level)
@@ -96,15 +101,47 @@ class LoadRecorder:
             self.standoff(self.drop.entry_time, self.level, self.drop.deadrise_deg)
         fk.wall_reaction(self.body.start, self.body.stop, system.nf, system.x, system.rho, system.p, system.m,
                          sim.scene.h, self.kernel, system.wall_floor, *system.neighbours.args, self.reaction)
-        self.rows.append((sim.t, sim.bodies.force[0, 1], *(self.surface_force(f) for f in self.floors),
-                          self.reaction[:, 1].sum()))
+        half, shepard = (self.surface_force(f) for f in self.floors)
+        used = sim.bodies.force[self.index]
+        # columns: t, then x and z of: as run, half-space, Shepard, reaction
+        self.rows.append((sim.t, used[0], used[1], *half, *shepard, *self.reaction.sum(0)))
+
+
+def mean_loads(case_path: str, body: str, window: tuple[float, float], sets: list[str]) -> None:
+    """Any case: the named body's three loads averaged over the window, against the one it ran on."""
+    from sph_floating.case.loading import load_case
+
+    sim = Simulation(build_scene(load_case(case_path, sets)))
+    recorder = LoadRecorder(sim, body)
+    recorder.drop = None
+    sim.add_callback(IterationInterval(1), recorder)
+    wall = time.perf_counter()
+    sim.run()
+    wall = time.perf_counter() - wall
+    rows = np.array(recorder.rows)
+    t = rows[:, 0]
+    s = (t >= window[0]) & (t <= window[1])
+    print(f"{case_path} {' '.join(sets)}: body {body!r}, c0 = {sim.scene.c0:.4g} m/s, {sim.step} steps, {wall:.0f} s; "
+          f"mean load over {window[0]:g}-{window[1]:g} s [N/m]")
+    print("| load | mean F_x | mean F_z | F_x / reaction's |")
+    print("|---|---|---|---|")
+    means = {name: [np.trapezoid(rows[s, col + k], t[s]) / (t[s][-1] - t[s][0]) for k in (0, 1)]
+             for name, col in (("as run", 1), ("half-space", 3), ("Shepard", 5), ("reaction", 7))}
+    for name, (fx, fz) in means.items():
+        print(f"| {name} | {fx:.4g} | {fz:.5g} | {fx / means['reaction'][0]:.3f} |")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dx", type=float, default=0.005)
     ap.add_argument("--set", action="append", default=[], metavar="PATH=VALUE")
+    ap.add_argument("--case", help="any case file (then --body and --window)")
+    ap.add_argument("--body", help="the body of --case (default: its first)")
+    ap.add_argument("--window", nargs=2, type=float, default=[0.0, 1e9], help="averaging window [s] for --case")
     args = ap.parse_args()
+    if args.case:
+        mean_loads(args.case, args.body, tuple(args.window), args.set)
+        return
     case = symmetric_case(args.dx, tuple(args.set))
     sim = Simulation(build_scene(case))
     recorder = LoadRecorder(sim)
@@ -112,7 +149,7 @@ def main() -> None:
     wall = time.perf_counter()
     sim.run()
     wall = time.perf_counter() - wall
-    t, used, half, shepard, reaction = np.array(recorder.rows).T
+    t, _, used, _, half, _, shepard, _, reaction = np.array(recorder.rows).T
     drop = recorder.drop
     model = free_fall_entry(drop.mass, ZHAO_FALTINSEN_30DEG, drop.entry_speed, 0.05, drop.rho, drop.gravity, n=20000)
     print(f"{' '.join(args.set) or 'default scheme'}, dx = {args.dx:g} m, c0 = {sim.scene.c0:.4g} m/s: "
