@@ -45,7 +45,7 @@ WINDOWS = (0.005, 0.010, 0.020, 0.038)  # s after the entry
 class LoadRecorder:
     """Each step, the wedge's vertical fluid force: as used, half-space, Shepard, reaction."""
 
-    def __init__(self, sim: Simulation, body: str | None = None):
+    def __init__(self, sim: Simulation, body: str | None = None, standoff: bool = True):
         self.sim = sim
         names = [b.name for b in sim.bodies.bodies]
         self.index = names.index(body) if body else 0
@@ -57,7 +57,7 @@ class LoadRecorder:
         self.rows = []
         self.contact = []
         case = scene.case
-        self.drop = wedge_drop(case, self.body.name)
+        self.drop = wedge_drop(case, self.body.name) if standoff else None
         self.level = max(b.z[1] for b in case.fluid.blocks)
 
     def surface_force(self, floor: float) -> np.ndarray:
@@ -112,8 +112,7 @@ def mean_loads(case_path: str, body: str, window: tuple[float, float], sets: lis
     from sph_floating.case.loading import load_case
 
     sim = Simulation(build_scene(load_case(case_path, sets)))
-    recorder = LoadRecorder(sim, body)
-    recorder.drop = None
+    recorder = LoadRecorder(sim, body, standoff=False)
     sim.add_callback(IterationInterval(1), recorder)
     wall = time.perf_counter()
     sim.run()

@@ -108,6 +108,8 @@ def estimate_speed(case: Case) -> float:
     for body in (case.bodies or {}).values():
         if body.motion == "fixed":
             continue
+        from .components.body import body_keel  # only a scene with bodies imports body code
+
         keel = body_keel(body)
         if body.motion == "prescribed":
             u = math.hypot(*body.prescribed.velocity)
@@ -136,36 +138,6 @@ def wetting_speed(entry_speed: float, deadrise: float) -> float:
     if tan_beta * 10.0 <= 0.5 * math.pi:
         return 10.0 * entry_speed
     return 0.5 * math.pi * entry_speed / tan_beta
-
-
-@dataclass(frozen=True)
-class Keel:
-    """A body's lowest point at its initial position and angle, and the deadrise there: the
-    smaller angle to the horizontal [rad] of the two outline edges that meet at it (0 for a flat
-    bottom)."""
-
-    x: float
-    z: float
-    deadrise: float
-
-
-def body_keel(body) -> Keel:
-    from .components.body import body_solid, mass_properties
-    from .geometry import rotation
-
-    cog = mass_properties(body).cog_shape
-    rot = rotation(math.radians(body.angle_deg))
-    pieces = [(piece - cog) @ rot.T + np.asarray(body.position) for piece in body_solid(body).pieces]
-    piece = min(pieces, key=lambda p: p[:, 1].min())
-    k = int(np.argmin(piece[:, 1]))
-    low = piece[k]
-    deadrise = min(math.atan2(nb[1] - low[1], abs(nb[0] - low[0])) for nb in (piece[k - 1], piece[(k + 1) % len(piece)]))
-    return Keel(float(low[0]), float(low[1]), deadrise)
-
-
-def body_lowest_z(body) -> float:
-    """Height of the lowest point of a body's outline at its initial position and angle."""
-    return body_keel(body).z
 
 
 def tank_walls(case: Case, dx: float, n: int) -> np.ndarray:

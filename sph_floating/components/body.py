@@ -29,6 +29,31 @@ def body_solid(body: Body) -> Solid:
     return Solid((np.asarray(shape.vertices(), float),))
 
 
+@dataclass(frozen=True)
+class Keel:
+    """A body's lowest point at its initial position and angle, and the deadrise there: the
+    smaller angle to the horizontal [rad] of the two outline edges that meet at it (0 for a flat
+    bottom)."""
+
+    x: float
+    z: float
+    deadrise: float
+
+
+def body_keel(body: Body) -> Keel:
+    from ..geometry import rotation
+
+    # the outline in the world at t0: R(theta) (vertex - cog) + position (cog = body origin)
+    cog = mass_properties(body).cog_shape
+    rot = rotation(math.radians(body.angle_deg))
+    pieces = [(piece - cog) @ rot.T + np.asarray(body.position) for piece in body_solid(body).pieces]
+    piece = min(pieces, key=lambda p: p[:, 1].min())
+    k = int(np.argmin(piece[:, 1]))
+    low = piece[k]
+    deadrise = min(math.atan2(nb[1] - low[1], abs(nb[0] - low[0])) for nb in (piece[k - 1], piece[(k + 1) % len(piece)]))
+    return Keel(float(low[0]), float(low[1]), deadrise)
+
+
 def _pierced_box_pieces(s: PiercedBoxShape) -> list[np.ndarray]:
     """Four walls as rectangles, each cut by its openings (non-overlapping pieces)."""
     W, H, w, h = 0.5 * s.outer_width, 0.5 * s.outer_height, 0.5 * s.inner_width, 0.5 * s.inner_height

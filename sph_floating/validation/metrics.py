@@ -280,17 +280,13 @@ def _archimedes(case: Case, body, s: dict, summary: dict) -> MetricResult:
 
 
 def _wedge(case: Case, body, s: dict) -> MetricResult:
-    from ..components.body import mass_properties
+    from ..components.body import body_keel
 
     ref = case.reference
     speed = -body.prescribed.velocity[1]
     # entry: the lowest vertex reaches the still-water level
-    theta = math.radians(body.angle_deg)
-    rot = np.array([[math.cos(theta), -math.sin(theta)], [math.sin(theta), math.cos(theta)]])
-    cog = mass_properties(body).cog_shape
-    verts = (np.array(body.shape.vertices()) - cog) @ rot.T + np.array(body.position)
     level = max(b.z[1] for b in case.fluid.blocks)
-    t_entry = case.time.start + (verts[:, 1].min() - level) / speed
+    t_entry = case.time.start + (body_keel(body).z - level) / speed
     max_c = ref.params.get("max_half_width_dx")
     coef, n = wedge_force_coefficient(s["time"] - t_entry, s["force"][:, 1], speed, case.fluid.density,
                                       body.shape.deadrise_deg, case.numerics.dx,

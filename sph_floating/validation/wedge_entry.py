@@ -131,21 +131,17 @@ def entry_curves(drop: WedgeDrop, t_end: float, n: int = 4000) -> list[EntryCurv
 def wedge_drop(case: Case, name: str) -> WedgeDrop | None:
     """The drop of body `name` when it is a free wedge released above water under gravity; None
     otherwise (the model has nothing to say about a prescribed, fixed or submerged start)."""
-    from ..components.body import mass_properties
-    from ..geometry import rotation
+    from ..components.body import body_keel, mass_properties
 
     body = (case.bodies or {}).get(name)
     if body is None or not isinstance(body.shape, WedgeShape) or body.motion != "free" or case.fluid.gravity <= 0:
         return None
     props = mass_properties(body)
-    # the outline in the world at t0: R(theta) (vertex - cog) + position (cog = body origin)
-    verts = (np.asarray(body.shape.vertices(), float) - props.cog_shape) @ rotation(math.radians(body.angle_deg)).T
-    verts += np.asarray(body.position, float)
-    keel = verts[np.argmin(verts[:, 1])]
-    under = [b.z[1] for b in case.fluid.blocks if b.x[0] <= keel[0] <= b.x[1]]
+    keel = body_keel(body)
+    under = [b.z[1] for b in case.fluid.blocks if b.x[0] <= keel.x <= b.x[1]]
     if not under:
         return None
-    height = float(keel[1] - max(under))
+    height = keel.z - max(under)
     if height < 0:
         return None
     return WedgeDrop(props.mass, body.shape.deadrise_deg, body.shape.breadth, height, -float(body.velocity[1]),

@@ -5,10 +5,11 @@ import math
 
 import pytest
 
-from sph_floating.build import body_keel, body_lowest_z, estimate_speed
+from sph_floating.build import estimate_speed
 from sph_floating.case.loading import case_to_yaml, validate_case
 from sph_floating.case.models import Numerics
 from sph_floating.case.schemes import DEFAULT_SCHEME, SCHEMES
+from sph_floating.components.body import body_keel
 from sph_floating.errors import CaseError
 from sph_floating.report import scheme_line
 
@@ -95,7 +96,7 @@ def test_automatic_sound_speed_uses_the_speed_of_the_body_s_lowest_point_at_the_
                                     "mass": 10.0, "position": [1.0, keel + 2 * height / 3], "velocity": [0.0, -4.0]}})
     case = validate_case(data)
     entry = math.sqrt(16.0 + 2 * 9.81 * 0.05)
-    assert body_lowest_z(case.bodies["w"]) == pytest.approx(keel, abs=1e-12)
+    assert body_keel(case.bodies["w"]).z == pytest.approx(keel, abs=1e-12)
     assert body_keel(case.bodies["w"]).deadrise == pytest.approx(math.radians(deadrise), abs=1e-12)
     assert estimate_speed(case) == pytest.approx(0.5 * math.pi * entry / math.tan(math.radians(deadrise)), rel=1e-12)
     aside = validate_case({**data, "fluid": {**data["fluid"], "blocks": [{"x": [0.0, 0.5], "z": [0.0, 0.3]}]}})
@@ -106,4 +107,4 @@ def test_automatic_sound_speed_uses_the_speed_of_the_body_s_lowest_point_at_the_
     assert estimate_speed(flat) == pytest.approx(10.0 * entry, rel=1e-12)
     # heeled by 80 deg, the lowest point is a deck corner or the keel, whichever is lower
     heeled = validate_case({**data, "bodies": {"w": {**data["bodies"]["w"], "angle_deg": 80.0}}})
-    assert body_lowest_z(heeled.bodies["w"]) < keel
+    assert body_keel(heeled.bodies["w"]).z < keel
