@@ -7,14 +7,13 @@ description: >
   transfer function. Gauges g1 to g4 lie between 2h and one wavelength from the paddle, where the
   evanescent modes have died out, a quarter of a wavelength apart or less (phases and the
   Goda-Suzuki reflection analysis). Incident waves have passed g4 by t = 3 s; the reflection from
-  the beach is back at g4 after about t = 5.3 s. Numerics chosen for waves (docs/waves-history.md):
-  the Wendland C2 kernel with h = 2 dx (the cubic spline damps the orbital motion about 8 x more
-  at this support), a small artificial viscosity with the renormalised delta-SPH (less damping
-  of the waves than the hydrostatic form, for 1.8 x the run time), tension clipped (spray that
-  lands on the beach in tension would sink into it; no effect measured on the waves), and
-  c0 = 12 m/s (Mach < 0.02 off the beach; hydrostatic compression g h / c0^2 = 2 %), which
-  halves the steps and changes the heights by less than 1 %. These numerics are the preset
-  numerics.scheme: wendland_delta (docs/schemes.md).
+  the beach is back at g4 after about t = 5.3 s. Numerics: the default scheme
+  (wendland_hydrostatic: the Wendland C2 kernel at h = 1.5 dx, which damps a standing wave 4 x
+  less than the cubic spline at 1.3 dx), with c0 = 12 m/s (Mach < 0.02 off the beach;
+  hydrostatic compression g h / c0^2 = 2 %), which halves the steps and changes the heights by
+  less than 1 %. Measured at dx = 0.01: H at g1-g4 within 3.8 % of Biesel over 3-5 s,
+  wavelength +2.4 %, 94 s on a 2-core AMD EPYC (docs/validation.md; how the wave numerics were
+  found: docs/waves-history.md).
 tank: {length: 4.5, height: 0.8}
 fluid:
   density: 1000.0
@@ -31,7 +30,7 @@ gauges:
     g3: {x: 1.2}
     g4: {x: 1.45}
     p1: {kind: pressure, x: 0.95, z: 0.1}
-numerics: {dx: 0.01, scheme: wendland_delta}
+numerics: {dx: 0.01}
 time: {t_end: 9.0, output_every: 0.1}
 output: {vtu: false}
 reference: {metric: biesel_wave_height, params: {t_from: 3.0, t_to: 5.0}}

@@ -44,7 +44,8 @@ def run(dx: float, sets: list[str], t_end: float = 0.045, c0: float = 30.0) -> d
     tf, ff = moving_average(t, fz, 0.002)
     sel = (tf >= t[window][0]) & (tf <= t[window][-1])
     noise = float(np.sqrt(np.mean((np.interp(tf[sel], t, fz) - ff[sel]) ** 2)) / np.mean(ff[sel]))
-    return {"C": coef, "error": coef / ZHAO_FALTINSEN_30DEG - 1, "noise": noise, "wall_s": summary["wall_time_s"]}
+    return {"C": coef, "error": coef / ZHAO_FALTINSEN_30DEG - 1, "noise": noise, "wall_s": summary["wall_time_s"],
+            "c0": summary["sound_speed"]}
 
 
 def main() -> None:
@@ -55,7 +56,7 @@ def main() -> None:
     ap.add_argument("--c0", type=float, default=30.0, help="sound speed [m/s]")
     args = ap.parse_args()
     r = run(args.dx, args.set, args.t_end, args.c0)
-    label = f"{' '.join(args.set) or 'default'}, c0 {args.c0:g}, to {args.t_end:g} s"
+    label = f"{' '.join(args.set) or 'default'}, c0 {r['c0']:.3g}, to {args.t_end:g} s"  # as run: --set may change it
     print(f"| {label} | {r['C']:.2f} | {r['error']:+.1%} | {r['noise']:.1%} | {r['wall_s']:.0f} |")
 
 

@@ -80,11 +80,11 @@ class Numerics(Model):
     dx: float = Field(gt=0.0, le=10.0, allow_inf_nan=False, description="Initial particle spacing [m].")
     scheme: Literal[tuple(SCHEMES)] = Field(  # type: ignore[valid-type]
         DEFAULT_SCHEME,
-        description="Preset the other fields default to: 'doring_delta' (the default: the paper's scheme, cubic "
-        "spline, h = 1.3 dx, with delta-SPH in its hydrostatic form), 'doring' (the paper's scheme as published, "
-        "no density diffusion) or 'wendland_delta' "
-        "(Wendland C2, h = 2 dx, renormalised delta-SPH, tension clipped, half-space body pressure: for "
-        "waves). docs/schemes.md.",
+        description="Preset the other fields default to: 'wendland_hydrostatic' (the default: the paper's scheme on "
+        "the Wendland C2 kernel at h = 1.5 dx, with delta-SPH in its hydrostatic form and the half-space body "
+        "pressure), 'doring_delta' (the same on the paper's cubic spline, h = 1.3 dx), 'doring' (the paper's scheme "
+        "as published, no density diffusion) or 'wendland_delta' (Wendland C2, h = 2 dx, renormalised delta-SPH, "
+        "tension clipped: the wave scheme of earlier rounds). docs/schemes.md.",
     )
     h_over_dx: float = Field(
         None, ge=1.0, le=2.5,

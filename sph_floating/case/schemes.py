@@ -23,7 +23,7 @@ SCHEMES: dict[str, dict] = {
         "body_pressure": "shepard",
         "wall_tension": "clipped",
     },
-    # The default: the paper's scheme with delta-SPH (Molteni & Colagrossi 2009) in its
+    # The paper's scheme with delta-SPH (Molteni & Colagrossi 2009) in its
     # hydrostatic form (the diffusion leaves rho0 g / c0^2 alone: Fourtakas et al. 2019), wall
     # particles included, and the half-space body pressure: a body's load is what the fluid in
     # reach gives, support it leaves empty counting as air (Shepard's mean stretched a wedge's
@@ -33,6 +33,23 @@ SCHEMES: dict[str, dict] = {
     "doring_delta": {
         "kernel": "cubic_spline",
         "h_over_dx": 1.3,
+        "cfl": 0.5,
+        "force_cfl": 0.25,
+        "viscosity_alpha": 0.02,
+        "density_diffusion": {"delta": 0.1, "form": "hydrostatic"},
+        "tension": "allowed",
+        "body_pressure": "half_space",
+        "wall_tension": "clipped",
+    },
+    # The default: doring_delta on the Wendland C2 kernel at h = 1.5 dx (support 3 dx, as wide
+    # in wall layers as the cubic spline's at 1.3 dx). The cubic spline at h = 1.3 dx damps
+    # gravity waves (a standing wave loses 24 % per period at dx = 0.02, this kernel 5.5 %: the
+    # spurious bulk vorticity of Colagrossi et al. 2013 falls with the kernel's smoothness and its
+    # neighbour count); the wedges keep the added-mass model's load (docs/schemes.md, "One scheme
+    # for every scene").
+    "wendland_hydrostatic": {
+        "kernel": "wendland_c2",
+        "h_over_dx": 1.5,
         "cfl": 0.5,
         "force_cfl": 0.25,
         "viscosity_alpha": 0.02,
@@ -58,4 +75,4 @@ SCHEMES: dict[str, dict] = {
     },
 }
 
-DEFAULT_SCHEME = "doring_delta"
+DEFAULT_SCHEME = "wendland_hydrostatic"

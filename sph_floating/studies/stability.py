@@ -47,8 +47,9 @@ SUITE = {
     # the paper's scheme, without density diffusion, goes unstable here: the energy check must stop it
     "stiff fluid (c0 = 80 U)": (_case("stiff", 0.1, fluid={**DAM, "sound_speed": 80 * U_DAM},
                                                       numerics={"dx": 0.02, "scheme": "doring"}), "stop:energy grew"),
-    "stiff fluid (c0 = 80 U) with delta-SPH": (_case("stiff_delta", 0.1, fluid={**DAM, "sound_speed": 80 * U_DAM},
-                                                     numerics={"dx": 0.02, "scheme": "doring_delta"}), "stable"),
+    # the default (delta-SPH) is stable in the same flow
+    "stiff fluid (c0 = 80 U) on the default": (_case("stiff_delta", 0.1, fluid={**DAM, "sound_speed": 80 * U_DAM}),
+                                               "stable"),
     "under-resolved c0 (5 U)": (_case("soft", 0.2, fluid={**DAM, "sound_speed": 5 * U_DAM}), "warn:Mach"),
     "coarse (5 particles deep)": (_case("coarse", 1.0, numerics={"dx": 0.06}), "stable"),
     "steep waves (92 % of breaking)": (_case("steep", 1.5, tank={"length": 3.0, "height": 0.6},

@@ -64,7 +64,8 @@ def _csv_number(text):
     ("dam_break.yaml", ["0.02", "0.01"], []),
     ("still_water.yaml", ["0.05", "0.03"], []),
     ("dam_break.yaml", ["0.04", "0.02", "0.01"],
-     ["--set", "reference.metric=richardson", "--set", "reference.quantity=series.max_kinetic_energy"]),
+     ["--set", "reference.metric=richardson", "--set", "reference.quantity=series.max_kinetic_energy",
+      "--set", "time.series_every=1"]),
 ])
 def test_convergence_command_writes_table_and_plot(tmp_path, capsys, case, dxs, extra):
     out = tmp_path / "study"
@@ -90,8 +91,10 @@ def test_convergence_command_writes_table_and_plot(tmp_path, capsys, case, dxs, 
         if math.isfinite(p):
             assert order[1:] == pytest.approx(p, rel=1e-6)
         # the peak kinetic energy to t = 0.01 s at dx = 0.02 and 0.01 (5 and 10 particles across
-        # the column): measured 0.064 and 0.072 J/m at 65cd81a (p = 1.87), 0.0647 and 0.0642 with
-        # the numerics being changed; within 25 %
+        # the column), sampled every step: the energy still rises at t_end, so a series every 10
+        # steps (2-4 samples here) takes its maximum up to 2 ms early (0.050 against 0.072 J/m at
+        # dx = 0.01). Measured 0.0702 / 0.0724 J/m on doring_delta, 0.0698 / 0.0724 on
+        # wendland_hydrostatic (0.072 at dx = 0.0025); within 25 %
         assert abs(value[1] / value[2] - 1) < 0.25, value
     if case == "dam_break.yaml" and not extra:
         # at t = 0.01 s (T = 0.14) the surge front has moved about 1 % of the column width: it is

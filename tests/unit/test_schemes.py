@@ -81,7 +81,8 @@ def test_a_bad_scheme_name_lists_the_presets():
 def test_validate_names_the_scheme_and_marks_what_differs():
     line = scheme_line(validate_case(small_tank(numerics={"dx": 0.02, "viscosity_alpha": 0.1})))
     assert line.startswith(f"scheme '{DEFAULT_SCHEME}':")
-    assert "viscosity_alpha = 0.1*" in line and "kernel = cubic_spline;" in line
+    kernel = SCHEMES[DEFAULT_SCHEME]["kernel"]
+    assert "viscosity_alpha = 0.1*" in line and f"kernel = {kernel};" in line
 
 
 def test_automatic_sound_speed_uses_the_speed_of_the_body_s_lowest_point_at_the_water():
