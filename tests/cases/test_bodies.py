@@ -88,8 +88,8 @@ def test_constant_speed_wedge_force_between_von_karman_and_wagner(tmp_path):
     acoustically (a 40 ms round trip at c0 = 30 m/s) and starts up to (2h - dx) / V = 8 ms early,
     so the same run's C moves by 25-40 % with the fit window (docs/schemes.md, "Constant-speed
     wedge"); the free-fall test below holds the loads to the similarity solution instead.
-    Measured 12.62 on the default (doring_delta, half-space body pressure), 13.89 on doring: the
-    margin to von Karman's is 34 %."""
+    Measured 11.54 on the default (wendland_hydrostatic), 12.62 on doring_delta, 13.89 on doring:
+    the margin to von Karman's is 22 %."""
     dx, V, gap = 0.005, 1.0, 0.0025
     height = 0.2 * math.tan(math.radians(30))
     c = case(tank={"length": 1.0, "height": 0.8},

@@ -39,11 +39,12 @@ def _regular_wave_run(tmp_path, overrides=()):
 def test_regular_waves_coarse_guard(tmp_path):
     """cases/regular_waves.yaml at dx = 0.02 (H/dx = 2) to t = 5 s (about a minute on 2 cores).
 
-    A guard, not the validation (that is the slow test below): at this resolution the measured
-    errors are H +0.5 % to +4.6 % at g1-g4 and L +1.9 % (docs/validation.md, "Regular waves
-    against Biésel"); bounds of twice that catch a broken paddle, transfer function, gauge or
-    kernel (the cubic spline's over-damping, -3 % to -8 % here, stays inside them), and the first
-    harmonic at the paddle's frequency must carry nearly all the signal."""
+    A guard, not the validation (that is the slow test): at this resolution the measured errors
+    are H -1.9 % to -0.0 % at g1-g4 and L +3.2 % on the default (wendland_hydrostatic; +0.5 % to
+    +4.6 % and +1.9 % on wendland_delta, for which the bounds were set at twice those: docs/validation.md,
+    "Regular waves against Biésel"); they catch a broken paddle, transfer function or gauge (the
+    cubic spline's over-damping, -3 % to -8 % here, stays inside them), and the first harmonic at
+    the paddle's frequency must carry nearly all the signal."""
     run = _regular_wave_run(tmp_path, ["numerics.dx=0.02", "time.t_end=5.0"])
     report, target, _ = run_wave_report(run, (3.0, 5.0))
     assert np.all(np.abs(report["height_error"]) < 0.1), report["height_error"]
