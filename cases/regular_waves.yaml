@@ -10,8 +10,9 @@ description: >
   the beach is back at g4 after about t = 5.3 s. Numerics: the default scheme
   (wendland_hydrostatic: the Wendland C2 kernel at h = 1.5 dx, which damps a standing wave 4 x
   less than the cubic spline at 1.3 dx), with c0 = 12 m/s (Mach < 0.02 off the beach;
-  hydrostatic compression g h / c0^2 = 2 %), which halves the steps and changes the heights by
-  less than 1 %. Measured at dx = 0.01: H at g1-g4 within 3.8 % of Biesel over 3-5 s,
+  hydrostatic compression g h / c0^2 = 2 %), which halves the steps; at the automatic 24.3 m/s
+  the heights at g1-g4 are 0.4-2.7 points lower (the artificial viscosity grows with c0) and
+  still within 4.2 % of Biesel, wavelength +2.9 %. Measured at dx = 0.01: H at g1-g4 within 3.8 % of Biesel over 3-5 s,
   wavelength +2.4 %, 94 s on a 2-core AMD EPYC (docs/validation.md; how the wave numerics were
   found: docs/waves-history.md).
 tank: {length: 4.5, height: 0.8}

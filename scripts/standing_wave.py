@@ -10,9 +10,10 @@ crossings of a single gauge (by up to 3 % here).
         [--alpha 0.005] [--delta 0.1] [--diffusion-form renormalised] [--kernel wendland_c2]
         [--out runs/standing]
 
-The tank (L = 1.373 m, h = 0.3 m) gives kh = 1.37, the regular-wave case's; numerics as in
-cases/regular_waves.yaml (Wendland C2, alpha = 0.005, renormalised delta-SPH 0.1, c0 = 12 m/s)
-unless the options say otherwise.
+The tank (L = 1.373 m, h = 0.3 m) gives kh = 1.37, the regular-wave case's. Default numerics: the
+preset wendland_delta's (Wendland C2, h = 2 dx, alpha = 0.005, renormalised delta-SPH 0.1; the
+regular-wave case's until 2026-12-18) with the case's c0 = 12 m/s; the default scheme
+wendland_hydrostatic is `--h-over-dx 1.5 --alpha 0.02 --diffusion-form hydrostatic`.
 """
 
 from __future__ import annotations

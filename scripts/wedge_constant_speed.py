@@ -3,7 +3,7 @@ C = F / (rho V^3 t) against Zhao & Faltinsen's 14.1, per scheme.
 
     python scripts/wedge_constant_speed.py [--set PATH=VALUE ...] [--dx 0.005]
 
-Same set-up as tests/cases/test_bodies.py::test_constant_speed_wedge_force_against_zhao_faltinsen:
+Same set-up as tests/cases/test_bodies.py::test_constant_speed_wedge_force_between_von_karman_and_wagner:
 least-squares fit of F = C rho V^3 t where the Wagner half-width spans 10 dx to the chine's 0.2 m.
 Also prints the force's noise: RMS of F minus its 2 ms moving average, over the fit window, / mean F.
 """

@@ -57,8 +57,7 @@ class Scene:
 
     @property
     def components(self) -> list[str]:
-        parts = ["fluid" if self.case.numerics.kernel == "cubic_spline" else f"fluid ({self.case.numerics.kernel} kernel)",
-                 "tank walls"]
+        parts = [f"fluid ({self.case.numerics.kernel} kernel)", "tank walls"]
         if self.case.numerics.density_diffusion:
             num = self.case.numerics
             parts.append(f"delta-SPH ({num.density_diffusion.form}, delta = {num.delta})")
