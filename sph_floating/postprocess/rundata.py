@@ -44,12 +44,21 @@ def h5_path(run_dir: Path) -> Path:
     return path
 
 
+def _mid_write(exc: Exception) -> bool:
+    """Whether exc is what a read meets in a file that a running run is writing: an OSError, or
+    h5py's KeyError for an object listed but not yet readable ("len not positive after adjustment
+    for EOA"); not the KeyError of an object that does not exist."""
+    return isinstance(exc, OSError) or (isinstance(exc, KeyError) and "doesn't exist" not in str(exc))
+
+
 def _tried(path: Path, action):
     """action(), tried again while it fails as a read meeting a running run's write would."""
     for attempt in range(READ_TRIES):
         try:
             return action()
-        except OSError as exc:  # a running run in the middle of a write, or a damaged file
+        except (OSError, KeyError) as exc:  # a running run in the middle of a write, or a damaged file
+            if not _mid_write(exc):
+                raise
             error = exc
             if attempt + 1 < READ_TRIES:
                 time.sleep(RETRY_WAIT_S * (attempt + 1))

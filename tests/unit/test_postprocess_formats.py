@@ -31,3 +31,30 @@ def test_compare_format(tmp_path):
 def test_flatten_summary_for_csv():
     assert flatten({"a": 1, "d": {"cfl": 3, "force": 4}, "w": ["x", "y"]}) == {
         "a": 1, "d.cfl": 3, "d.force": 4, "w": "x; y"}
+
+
+def test_a_read_meeting_a_write_is_tried_again_and_a_missing_object_is_not(tmp_path, monkeypatch):
+    """h5py raises KeyError, not OSError, for an object a running run has listed but not yet written
+    out ("len not positive after adjustment for EOA"): the reader tries again. An object that does
+    not exist is a bug in the reader, not a write in progress: it is raised at once."""
+    from sph_floating.postprocess import rundata
+
+    monkeypatch.setattr(rundata, "RETRY_WAIT_S", 0.0)
+    calls = []
+
+    def racing():
+        calls.append(1)
+        if len(calls) < 3:
+            raise KeyError("Unable to synchronously open object (len not positive after adjustment for EOA)")
+        return "read"
+
+    assert rundata._tried(tmp_path / "run.h5", racing) == "read" and len(calls) == 3
+
+    def missing():
+        calls.append(1)
+        raise KeyError("Unable to synchronously open object (object 'series' doesn't exist)")
+
+    calls.clear()
+    with pytest.raises(KeyError):
+        rundata._tried(tmp_path / "run.h5", missing)
+    assert len(calls) == 1
