@@ -7,6 +7,25 @@ measurements behind each preset are in docs/schemes.md.
 
 from __future__ import annotations
 
+# The paper's scheme with delta-SPH (Molteni & Colagrossi 2009) in its
+# hydrostatic form (the diffusion leaves rho0 g / c0^2 alone: Fourtakas et al. 2019), wall
+# particles included, and the half-space body pressure: a body's load is what the fluid in
+# reach gives, support it leaves empty counting as air (Shepard's mean stretched a wedge's
+# wetted length by up to 2h: 1.15 x the momentum the fluid lost in a wedge's first 20 ms).
+# With the automatic c0 of an entering body (build.wetting_speed) its wedges follow the
+# added-mass model (docs/schemes.md, "The default's body pressure and the entry's c0").
+DORING_DELTA = {
+    "kernel": "cubic_spline",
+    "h_over_dx": 1.3,
+    "cfl": 0.5,
+    "force_cfl": 0.25,
+    "viscosity_alpha": 0.02,
+    "density_diffusion": {"delta": 0.1, "form": "hydrostatic"},
+    "tension": "allowed",
+    "body_pressure": "half_space",
+    "wall_tension": "clipped",
+}
+
 SCHEMES: dict[str, dict] = {
     # Doring, Oger, Alessandrini & Ferrant: cubic spline, h = 1.3 dx, no density diffusion,
     # Monaghan viscosity, the Tait fluid allowed into tension, Shepard's mean for the body's
@@ -23,41 +42,14 @@ SCHEMES: dict[str, dict] = {
         "body_pressure": "shepard",
         "wall_tension": "clipped",
     },
-    # The paper's scheme with delta-SPH (Molteni & Colagrossi 2009) in its
-    # hydrostatic form (the diffusion leaves rho0 g / c0^2 alone: Fourtakas et al. 2019), wall
-    # particles included, and the half-space body pressure: a body's load is what the fluid in
-    # reach gives, support it leaves empty counting as air (Shepard's mean stretched a wedge's
-    # wetted length by up to 2h: 1.15 x the momentum the fluid lost in a wedge's first 20 ms).
-    # With the automatic c0 of an entering body (build.wetting_speed) its wedges follow the
-    # added-mass model (docs/schemes.md, "The default's body pressure and the entry's c0").
-    "doring_delta": {
-        "kernel": "cubic_spline",
-        "h_over_dx": 1.3,
-        "cfl": 0.5,
-        "force_cfl": 0.25,
-        "viscosity_alpha": 0.02,
-        "density_diffusion": {"delta": 0.1, "form": "hydrostatic"},
-        "tension": "allowed",
-        "body_pressure": "half_space",
-        "wall_tension": "clipped",
-    },
+    "doring_delta": DORING_DELTA,
     # The default: doring_delta on the Wendland C2 kernel at h = 1.5 dx (support 3 dx, as wide
     # in wall layers as the cubic spline's at 1.3 dx). The cubic spline at h = 1.3 dx damps
     # gravity waves (a standing wave loses 24 % per period at dx = 0.02, this kernel 5.5 %: the
     # spurious bulk vorticity of Colagrossi et al. 2013 falls with the kernel's smoothness and its
     # neighbour count); the wedges keep the added-mass model's load (docs/schemes.md, "One scheme
     # for every scene").
-    "wendland_hydrostatic": {
-        "kernel": "wendland_c2",
-        "h_over_dx": 1.5,
-        "cfl": 0.5,
-        "force_cfl": 0.25,
-        "viscosity_alpha": 0.02,
-        "density_diffusion": {"delta": 0.1, "form": "hydrostatic"},
-        "tension": "allowed",
-        "body_pressure": "half_space",
-        "wall_tension": "clipped",
-    },
+    "wendland_hydrostatic": {**DORING_DELTA, "kernel": "wendland_c2", "h_over_dx": 1.5},
     # Wendland C2 at h = 2 dx with the renormalised delta-SPH and tension clipped: gravity waves
     # within 2 % of linear theory and a hydrostatic still tank. With Shepard's surface pressure
     # its free-fall wedge lost 1.8 x the model's speed in 20 ms; with the half-space sum it follows
