@@ -38,8 +38,9 @@ class FluidSystem:
         self.kernel = KERNELS[num.kernel]
         self.clip_tension = num.tension == "clipped"
         # walls that never pull: wall pressure floored at 0, p_i / rho_i^2 floored at 0 in wall pairs
-        self.clip_wall_tension = num.wall_tension == "clipped"
-        self.wall_floor = 0.0 if self.clip_wall_tension else -np.inf
+        self.wall_floor = 0.0 if num.wall_tension == "clipped" else -np.inf
+        self.wall_constant_volume = num.wall_volume == "constant"
+        self.wall_volume = np.full(s.n_particles - nf, s.dx * s.dx)  # each boundary particle stands for dx^2 (build)
         # body surface pressure: Shepard's denominator, or floored at a fully wetted wall's sum
         # of W (half the plane at number density 1 / dx^2), so empty support counts as p = 0
         self.surface_wsum_floor = 0.5 / s.dx**2 if num.body_pressure == "half_space" else 0.0
@@ -73,11 +74,10 @@ class FluidSystem:
         if s.n_particles > nf:
             fk.extrapolate_pressure(self.x[nf:], self.wall_acc[nf:], nf, *self.neighbours.args, self.x, self.rho, self.p,
                                     s.h, self.kernel, *self.gravity, self.p[nf:], self.wall_wsum)
-            if self.clip_wall_tension:
-                # the wall does not hold the water in tension (the fluid separates instead). Body
-                # loads use the unclipped surface pressure: clipping would rectify the acoustic noise.
-                np.maximum(self.p[nf:], 0.0, out=self.p[nf:])
-            fk.tait_density(self.p[nf:], s.rho0, s.b, self.rho[nf:])
+            # floored, the wall does not hold the water in tension (the fluid separates instead).
+            # Body loads use the unfloored surface pressure: flooring would rectify the acoustic noise.
+            fk.boundary_density_and_mass(self.p[nf:], s.rho0, s.b, self.wall_floor, self.wall_constant_volume,
+                                         self.wall_volume, self.rho[nf:], self.m[nf:])
         if self.renormalise:
             fk.renormalised_density_gradient(nf, self.x, self.rho, self.m, s.h, self.kernel, *self.neighbours.args,
                                              self.grad_rho, self.scratch[1])

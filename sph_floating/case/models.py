@@ -129,6 +129,13 @@ class Numerics(Model):
         "of dx further off: docs/schemes.md). 'allowed': a wall carries the fluid's tension as it carries its "
         "pressure (Adami, Hu & Adams 2012 as published). Default: from the scheme.",
     )
+    wall_volume: Literal["constant", "from_mass"] = Field(
+        None, description="The volume a boundary particle stands for in the fluid's sums. 'from_mass' (every "
+        "preset's): its mass stays rho0 dx^2, so its volume m / rho shrinks as its pressure rises (a still tank's "
+        "floor falls 0.5 % short under a 0.3 m column). 'constant': dx^2, its mass following its density (Adami, "
+        "Hu & Adams 2012), so a wall's push balances a hydrostatic column (measured against the presets: "
+        "docs/schemes.md, 'Wall volume'). Default: from the scheme.",
+    )
     wall_layers: int | None = Field(
         None, ge=1, le=10,
         description="Layers of boundary particles; default covers the kernel support 2h.",

@@ -24,6 +24,7 @@ DORING_DELTA = {
     "tension": "allowed",
     "body_pressure": "half_space",
     "wall_tension": "clipped",
+    "wall_volume": "from_mass",
 }
 
 SCHEMES: dict[str, dict] = {
@@ -41,6 +42,7 @@ SCHEMES: dict[str, dict] = {
         "tension": "allowed",
         "body_pressure": "shepard",
         "wall_tension": "clipped",
+        "wall_volume": "from_mass",
     },
     "doring_delta": DORING_DELTA,
     # The default: doring_delta on the Wendland C2 kernel at h = 1.5 dx (support 3 dx, as wide
@@ -48,7 +50,9 @@ SCHEMES: dict[str, dict] = {
     # gravity waves (a standing wave loses 24 % per period at dx = 0.02, this kernel 5.5 %: the
     # spurious bulk vorticity of Colagrossi et al. 2013 falls with the kernel's smoothness and its
     # neighbour count); the wedges keep the added-mass model's load (docs/schemes.md, "One scheme
-    # for every scene").
+    # for every scene"). Its walls keep the fixed mass: wall_volume: constant (Adami et al. 2012)
+    # holds a still tank's floor but lost 2.6 % of the 2.5 mm free-fall wedge's force coefficient
+    # (docs/schemes.md, "Wall volume").
     "wendland_hydrostatic": {**DORING_DELTA, "kernel": "wendland_c2", "h_over_dx": 1.5},
     # Wendland C2 at h = 2 dx with the renormalised delta-SPH and tension clipped: gravity waves
     # within 2 % of linear theory and a hydrostatic still tank. With Shepard's surface pressure
@@ -64,6 +68,7 @@ SCHEMES: dict[str, dict] = {
         "tension": "clipped",
         "body_pressure": "half_space",
         "wall_tension": "clipped",
+        "wall_volume": "from_mass",
     },
 }
 

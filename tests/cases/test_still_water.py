@@ -37,3 +37,34 @@ def test_hydrostatic_tank(tmp_path):
     # density puts it g H / (2 c0^2) = 0.25 % below L H) within 0.1 %, a mean surface drop of
     # 0.03 dx. Measured: 3e-6 at 65cd81a; 1.3e-4 with a numerics change in progress.
     assert abs(np.sum(1 / rho) / np.sum(1 / rho_start) - 1) < 1e-3
+
+
+
+
+def test_walls_of_constant_volume_hold_the_hydrostatic_start_as_the_interior_does():
+    """At t = 0 the lattice with p = rho0 g (H - z) is an equilibrium of the continuous equations:
+    what is left of the net acceleration is the discrete error, 0.05 m/s2 RMS in the interior
+    (measured). With numerics.wall_volume: constant (a boundary particle's mass rho_w dx^2) a
+    wetted wall adds none of its own. With every preset's from_mass (rho0 dx^2) the floor's push
+    falls 0.5 % short: 1.29 m/s2 down on the bottom row, 1.31 at its corners, asserted here too.
+    Not asserted: the top corners, pushed 0.53 m/s2 away from the wall by the dry wall particles
+    above the water line (clipped to p = 0, they still take part: docs/schemes.md, "Wall volume")."""
+    from sph_floating.build import build_scene
+    from sph_floating.case.loading import load_case
+    from sph_floating.simulation import Simulation
+
+    dx, H, L = 0.01, 0.3, 0.5
+    for volume in ("constant", "from_mass"):
+        case = load_case(CASES / "still_water.yaml", ["output.vtu=false", f"numerics.wall_volume={volume}"])
+        system = Simulation(build_scene(case)).system
+        system.evaluate(0.0)
+        x, a = system.x[: system.nf], system.acc
+        interior = (x[:, 0] > 5 * dx) & (x[:, 0] < L - 5 * dx) & (x[:, 1] > 5 * dx) & (x[:, 1] < H - 5 * dx)
+        scale = 2 * np.sqrt((a[interior] ** 2).sum(1).mean())  # 0.10 m/s2
+        bottom = x[:, 1] < dx
+        side = (x[:, 1] < H - 5 * dx) & ((x[:, 0] < 3 * dx) | (x[:, 0] > L - 3 * dx))
+        if volume == "constant":
+            assert np.hypot(*a[bottom].T).max() < scale  # the floor and its corners
+            assert np.hypot(*a[side].T).max() < scale  # the side walls below the surface rows
+        else:
+            assert a[bottom, 1].mean() < -10 * scale  # the floor's shortfall, 0.5 % of its push
