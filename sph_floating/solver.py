@@ -40,7 +40,7 @@ class FluidSystem:
         # walls that never pull: wall pressure floored at 0, p_i / rho_i^2 floored at 0 in wall pairs
         self.wall_floor = 0.0 if num.wall_tension == "clipped" else -np.inf
         self.wall_constant_volume = num.wall_volume == "constant"
-        self.wall_volume = np.full(s.n_particles - nf, s.dx * s.dx)  # each boundary particle stands for dx^2 (build)
+        self.wall_rest_mass = np.full(s.n_particles - nf, s.rho0 * s.dx * s.dx)  # as the build gives them
         # body surface pressure: Shepard's denominator, or floored at a fully wetted wall's sum
         # of W (half the plane at number density 1 / dx^2), so empty support counts as p = 0
         self.surface_wsum_floor = 0.5 / s.dx**2 if num.body_pressure == "half_space" else 0.0
@@ -77,7 +77,7 @@ class FluidSystem:
             # floored, the wall does not hold the water in tension (the fluid separates instead).
             # Body loads use the unfloored surface pressure: flooring would rectify the acoustic noise.
             fk.boundary_density_and_mass(self.p[nf:], s.rho0, s.b, self.wall_floor, self.wall_constant_volume,
-                                         self.wall_volume, self.rho[nf:], self.m[nf:])
+                                         self.wall_rest_mass, self.rho[nf:], self.m[nf:])
         if self.renormalise:
             fk.renormalised_density_gradient(nf, self.x, self.rho, self.m, s.h, self.kernel, *self.neighbours.args,
                                              self.grad_rho, self.scratch[1])

@@ -22,18 +22,18 @@ def tait_pressure(rho, rho0, b, p):
 
 
 @njit(parallel=True, cache=True)
-def boundary_density_and_mass(p, rho0, b, p_floor, constant_volume, volume, rho, m):
-    """What the fluid sees of boundary particles of volume V (rho0 V their mass at rest), from their
-    extrapolated pressure p (in place):
+def boundary_density_and_mass(p, rho0, b, p_floor, constant_volume, rest_mass, rho, m):
+    """What the fluid sees of boundary particles of rest mass m0 = rho0 V, from their extrapolated
+    pressure p (in place):
         p   = max(p, p_floor)                 (p_floor = 0: a wall never pulls)
         rho = rho0 (1 + p / B)^(1/7)          (inverse Tait; the base floored so tension stays finite)
-        m   = rho V (constant_volume: the volume stays V, Adami, Hu & Adams 2012), else rho0 V
+        m   = m0 rho / rho0 (constant_volume: the volume stays V, Adami, Hu & Adams 2012), else m0
               (the volume m / rho shrinks as the pressure rises: under a 0.3 m column at c0 = 24 m/s
               the floor's push falls 0.5 % short, a net 13 % of g down on the bottom row)"""
     for i in prange(p.shape[0]):
         p[i] = max(p[i], p_floor)
         rho[i] = rho0 * max(1.0 + p[i] / b, 1e-7) ** (1.0 / 7.0)
-        m[i] = (rho[i] if constant_volume else rho0) * volume[i]
+        m[i] = rest_mass[i] * rho[i] / rho0 if constant_volume else rest_mass[i]
 
 
 @njit(inline="always", cache=True)

@@ -133,14 +133,14 @@ def test_tait_equation_of_state_round_trip():
     # small compressions: dp/drho = c0^2
     assert p[1] / 10.0 == pytest.approx(c0**2, rel=0.05)
     # boundary particles: the inverse law, the floor, and the mass of the volume they stand for
-    back, mass, volume = np.empty(3), np.empty(3), np.full(3, 1e-4)
-    fk.boundary_density_and_mass(p.copy(), rho0, b, -np.inf, True, volume, back, mass)
+    back, mass, rest = np.empty(3), np.empty(3), np.full(3, rho0 * 1e-4)
+    fk.boundary_density_and_mass(p.copy(), rho0, b, -np.inf, True, rest, back, mass)
     assert np.allclose(back, rho, rtol=1e-12)
     assert np.allclose(mass, rho * 1e-4, rtol=1e-12)  # constant volume: m = rho V
     floored = p.copy()
-    fk.boundary_density_and_mass(floored, rho0, b, 0.0, False, volume, back, mass)
+    fk.boundary_density_and_mass(floored, rho0, b, 0.0, False, rest, back, mass)
     assert floored[2] == 0.0 and back[2] == rho0 and np.allclose(back[:2], rho[:2], rtol=1e-12)
-    assert np.all(mass == rho0 * 1e-4)  # from_mass: m = rho0 V whatever the density
+    assert np.all(mass == rest)  # from_mass: m = rho0 V whatever the density
 
 
 def _block_with_free_surface(dx=0.01, nx=20, nz=12):
