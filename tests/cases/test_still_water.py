@@ -46,7 +46,7 @@ def test_walls_of_constant_volume_hold_the_hydrostatic_start_as_the_interior_doe
     what is left of the net acceleration is the discrete error, 0.05 m/s2 RMS in the interior
     (measured). With numerics.wall_volume: constant (a boundary particle's mass rho_w dx^2) a
     wetted wall adds none of its own. With every preset's from_mass (rho0 dx^2) the floor's push
-    falls 0.5 % short: 1.29 m/s2 down on the bottom row, 1.31 at its corners, asserted here too.
+    falls 0.5 % short: 1.29 m/s2 down on the bottom row (its mean asserted here), 1.31 at its corners.
     Not asserted: the top corners, pushed 0.53 m/s2 away from the wall by the dry wall particles
     above the water line (clipped to p = 0, they still take part: docs/schemes.md, "Wall volume")."""
     from sph_floating.build import build_scene
