@@ -40,7 +40,7 @@ class FluidSystem:
         # walls that never pull: wall pressure floored at 0, p_i / rho_i^2 floored at 0 in wall pairs
         self.wall_floor = 0.0 if num.wall_tension == "clipped" else -np.inf
         self.wall_constant_volume = num.wall_volume == "constant"
-        self.wall_rest_mass = np.full(s.n_particles - nf, s.rho0 * s.dx * s.dx)  # as the build gives them
+        self.wall_rest_mass = s.m[nf:].copy()  # the build's rho0 dx^2; with constant volume m[nf:] follows rho
         # body surface pressure: Shepard's denominator, or floored at a fully wetted wall's sum
         # of W (half the plane at number density 1 / dx^2), so empty support counts as p = 0
         self.surface_wsum_floor = 0.5 / s.dx**2 if num.body_pressure == "half_space" else 0.0

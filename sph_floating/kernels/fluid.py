@@ -27,13 +27,14 @@ def boundary_density_and_mass(p, rho0, b, p_floor, constant_volume, rest_mass, r
     pressure p (in place):
         p   = max(p, p_floor)                 (p_floor = 0: a wall never pulls)
         rho = rho0 (1 + p / B)^(1/7)          (inverse Tait; the base floored so tension stays finite)
-        m   = m0 rho / rho0 (constant_volume: the volume stays V, Adami, Hu & Adams 2012), else m0
-              (the volume m / rho shrinks as the pressure rises: under a 0.3 m column at c0 = 24 m/s
-              the floor's push falls 0.5 % short, a net 13 % of g down on the bottom row)"""
+        m   = m0 rho / rho0 with constant_volume (the volume stays V, Adami, Hu & Adams 2012); else m
+              is left as it is, m0 (the volume m / rho shrinks as the pressure rises: under a 0.3 m
+              column at c0 = 24 m/s the floor's push falls 0.5 % short, 13 % of g down on the bottom row)"""
     for i in prange(p.shape[0]):
         p[i] = max(p[i], p_floor)
         rho[i] = rho0 * max(1.0 + p[i] / b, 1e-7) ** (1.0 / 7.0)
-        m[i] = rest_mass[i] * rho[i] / rho0 if constant_volume else rest_mass[i]
+        if constant_volume:
+            m[i] = rest_mass[i] * rho[i] / rho0
 
 
 @njit(inline="always", cache=True)

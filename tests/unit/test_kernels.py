@@ -137,7 +137,7 @@ def test_tait_equation_of_state_round_trip():
     fk.boundary_density_and_mass(p.copy(), rho0, b, -np.inf, True, rest, back, mass)
     assert np.allclose(back, rho, rtol=1e-12)
     assert np.allclose(mass, rho * 1e-4, rtol=1e-12)  # constant volume: m = rho V
-    floored = p.copy()
+    floored, mass = p.copy(), rest.copy()
     fk.boundary_density_and_mass(floored, rho0, b, 0.0, False, rest, back, mass)
     assert floored[2] == 0.0 and back[2] == rho0 and np.allclose(back[:2], rho[:2], rtol=1e-12)
     assert np.all(mass == rest)  # from_mass: m = rho0 V whatever the density
