@@ -1,0 +1,105 @@
+"""Still water from other starts than the build's square lattice: is its spurious speed the start's?
+
+    python scripts/still_water_start.py --out RUN [--pack 400] [--relax 1.0] [--set numerics.X=Y ...]
+
+The case is cases/still_water.yaml (H/dx = 30), measured over --t-end seconds from rest by
+scripts/still_water_report.py. Before the measured run the fluid's positions can be:
+  --pack N    packed: jittered by +-0.2 dx, then N steps of dr = -(h^2 / 2) sum_j V_j grad W_ij
+              (Lind et al. 2012's shift, at most 0.05 dx a step) with the walls and a lid of three
+              lattice rows over the surface held fixed, so every particle's kernel-gradient sum
+              goes to zero (Colagrossi et al. 2012's packing, without gravity)
+  --relax T   relaxed: T seconds of the solver itself under gravity with every fluid velocity
+              damped by --damping each step (dynamic relaxation), then the velocities set to zero
+              and the densities kept.
+The measured run starts from rest (v = 0) with the --set overrides (e.g. numerics.viscosity_alpha=0.1);
+packing and relaxation use the case's own numerics. A diagnostic, not part of the build: the packing
+is pairwise numpy (O(N^2), seconds for this tank's 1 500 particles).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from sph_floating.build import build_scene
+from sph_floating.case.loading import apply_overrides, load_case_data, parse_overrides, validate_case
+from sph_floating.geometry import lattice
+from sph_floating.run import execute
+from sph_floating.schedules import IterationInterval
+from sph_floating.simulation import Simulation
+
+sys.path.insert(0, str(Path(__file__).parent))
+from still_water_report import report  # noqa: E402
+
+
+def wendland_c2_dwdr(r: np.ndarray, h: float) -> np.ndarray:
+    """dW/dr of the 2D Wendland C2 kernel, W = 7 / (4 pi h^2) (1 - q/2)^4 (2q + 1), q = r / h < 2."""
+    q = r / h
+    return 7.0 / (4.0 * np.pi * h**3) * (-5.0 * q * np.clip(1.0 - 0.5 * q, 0.0, None) ** 3)
+
+
+def pack(x: np.ndarray, fixed: np.ndarray, dx: float, h: float, steps: int, seed: int = 1) -> np.ndarray:
+    x = x + 0.2 * dx * np.random.default_rng(seed).uniform(-1.0, 1.0, x.shape)
+    for _ in range(steps):
+        others = np.concatenate([x, fixed])
+        d = x[:, None, :] - others[None, :, :]
+        r = np.sqrt((d**2).sum(-1))
+        with np.errstate(invalid="ignore", divide="ignore"):
+            grad = np.where(r[..., None] > 0.0, (wendland_c2_dwdr(r, h) / r)[..., None] * d, 0.0)
+        step = -0.5 * h * h * dx * dx * grad.sum(1)
+        size = np.sqrt((step**2).sum(1))[:, None]
+        x = x + step * np.minimum(1.0, 0.05 * dx / np.maximum(size, 1e-30))
+    return x
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--pack", type=int, default=0, help="packing steps (0: the build's lattice)")
+    ap.add_argument("--relax", type=float, default=0.0, help="seconds of damped relaxation under gravity")
+    ap.add_argument("--damping", type=float, default=0.01, help="fraction of the velocity removed each relaxation step")
+    ap.add_argument("--t-end", type=float, default=1.5)
+    ap.add_argument("--set", action="append", default=[], help="numerics override for the measured run")
+    args = ap.parse_args()
+
+    data = load_case_data(Path(__file__).parents[1] / "cases" / "still_water.yaml")
+    timing = [("time.output_every", 0.05), ("output.vtu", False)]
+    base = validate_case(apply_overrides(dict(data), [("time.t_end", args.relax or 1.0), *timing]))
+    scene = build_scene(base)
+    if len(base.fluid.blocks) != 1:
+        raise SystemExit("this diagnostic expects the still tank's one block")
+    nf, dx, h = scene.n_fluid, scene.dx, scene.h
+    depth, length = base.fluid.blocks[0].z[1], base.tank.length
+    x = scene.x[:nf].copy()
+    rho = scene.rho[:nf].copy()
+    if base.numerics.kernel != "wendland_c2" and args.pack:
+        raise SystemExit("--pack is written for the Wendland C2 kernel")
+    if args.pack:
+        n = math.ceil(2.0 * h / dx - 1e-9)  # the lid is as deep as the support
+        lid = lattice(-n * dx, length + n * dx, depth, depth + n * dx, dx)
+        x = pack(x, np.concatenate([scene.x[nf:], lid]), dx, h, args.pack)
+        p = scene.rho0 * scene.gravity * np.maximum(depth - x[:, 1], 0.0)  # hydrostatic at the new depth
+        rho = scene.rho0 * (1.0 + p / scene.b) ** (1.0 / 7.0)
+    if args.relax:
+        scene.x[:nf], scene.rho[:nf] = x, rho
+        sim = Simulation(scene)
+        sim.add_callback(IterationInterval(1), lambda s: s.system.v[:nf].__imul__(1.0 - args.damping))
+        sim.run()
+        x, rho = sim.system.x[:nf].copy(), sim.system.rho[:nf].copy()
+        print(f"relaxed {args.relax} s ({sim.step} steps): largest speed left "
+              f"{np.sqrt((sim.system.v[:nf] ** 2).sum(1)).max():.2e} m/s")
+
+    case = validate_case(apply_overrides(dict(data), [("time.t_end", args.t_end), *timing, *parse_overrides(args.set)]))
+    measured = build_scene(case)
+    measured.x[:nf], measured.rho[:nf] = x, rho
+    execute(case, args.out, quiet=True, scene=measured)
+    m = report(args.out)
+    print(f"p error {m['p_err']:.2%}, max speed over the run {m['v_max_run']:.2e} sqrt(gH), at the end {m['v_max_end']:.2e}")
+
+
+if __name__ == "__main__":
+    main()
