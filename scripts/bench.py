@@ -41,8 +41,7 @@ steps = int(sys.argv[4])
 t_sim0, ev0 = sim.t, sim.system.n_evaluations
 t3 = time.perf_counter()
 for _ in range(steps):
-    dt = sim.stepper.step(sim.t, sim._choose_dt)
-    sim.t += dt
+    sim.advance()                    # a step and the callbacks due, as in `sphfloat run`
 t4 = time.perf_counter()
 n = scene.n_particles
 loop = t4 - t3

@@ -35,7 +35,7 @@ def time_loop(case_file: Path, overrides: list[str]) -> dict:
     t0 = time.perf_counter()
     steps = 0
     while sim.t < case.time.t_end - 1e-12:
-        sim.t += sim.stepper.step(sim.t, sim._choose_dt)
+        sim.advance()
         steps += 1
     wall = time.perf_counter() - t0
     return {"wall": wall, "steps": steps, "builds": sim.system.neighbours.n_builds,

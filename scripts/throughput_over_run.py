@@ -35,7 +35,7 @@ def main() -> None:
     while sim.t < args.t_end:
         builds, t0 = system.neighbours.n_builds, time.perf_counter()
         for _ in range(args.chunk):
-            sim.t += sim.stepper.step(sim.t, sim._choose_dt)
+            sim.advance()
         dt = time.perf_counter() - t0
         steps, wall = steps + args.chunk, wall + dt
         first = first or args.chunk / dt

@@ -76,6 +76,18 @@ class Simulation:
             return 0.5 * remaining  # two equal steps rather than one and a sliver
         return dt
 
+    def advance(self) -> None:
+        """One step, then the callbacks that are due (the benchmarks step with this too, so they time
+        the loop `sphfloat run` runs)."""
+        self.dt = self.stepper.step(self.t, self._choose_dt)
+        if not self.dt > 0.0:
+            raise InstabilityError("time step collapsed to zero")
+        self.t += self.dt
+        self.step += 1
+        for schedule, fn in self.callbacks:
+            if schedule.due(self):
+                fn(self)
+
     def run(self) -> None:
         """Step to t_end. Ctrl-C is honoured between steps, never inside one, so the state left
         behind is consistent (and can be checkpointed); it then raises KeyboardInterrupt."""
@@ -89,14 +101,7 @@ class Simulation:
             while self.t < self.t_end - tol:
                 if stop:
                     raise KeyboardInterrupt
-                self.dt = self.stepper.step(self.t, self._choose_dt)
-                if not self.dt > 0.0:
-                    raise InstabilityError("time step collapsed to zero")
-                self.t += self.dt
-                self.step += 1
-                for schedule, fn in self.callbacks:
-                    if schedule.due(self):
-                        fn(self)
+                self.advance()
         finally:
             if previous is not None:
                 signal.signal(signal.SIGINT, previous)
