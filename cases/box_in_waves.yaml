@@ -13,7 +13,7 @@ description: >
   about t = 6 s. The launch angle of 2 deg stands for the imperfection of a real
   launch: the upright attitude is an unstable equilibrium. The default scheme (wendland_hydrostatic,
   with delta-SPH) matters here: without density diffusion a body that lands on the water keeps a
-  spuriously compressed layer of fluid under it. On it the box rolls within 39.6-48.9 deg over
+  spuriously compressed layer of fluid under it. On it the box rolls within 39.1-49.5 deg over
   5-6 s, and the upstream gauge (1.5 m) sees 0.087 m over 6.0-8.5 s, 31 % below the linear
   height (scripts/box_in_waves_report.py): the same at dx = 0.01; without the box 21 % below
   (its own radiated waves reach the gauge), and the steep wave's linear height is not reached

@@ -12,10 +12,10 @@ description: >
   above the keel; with the heel it sits at (keel_x + 0.01006, keel_z + 0.11503). The automatic sound speed
   is 10 x the speed at which the wetted surface spreads on the flatter (25 deg) side at the entry
   speed V = 3.459 m/s, Wagner's pi V / (2 tan 25 deg): 116.5 m/s. On the default scheme
-  (wendland_hydrostatic: Wendland C2, h = 1.5 dx, delta-SPH, half-space body pressure) at
-  dx = 5 mm (51 000 particles, 2 541 steps, about 75 s on a 2-core AMD EPYC): load noise 17 %,
-  4 ms peak 1.15 x the added-mass model's at 0.3752 s, speed lost 20 / 40 ms after entry
-  0.62 / 1.38 m/s (model 0.60 / 1.38). Three warnings remain: the jets along the wedge reach
+  (wendland_hydrostatic: Wendland C2, h = 1.5 dx, delta-SPH, half-space body pressure, a body
+  the water never pulls) at dx = 5 mm (51 000 particles, 2 573 steps, 51-75 s on a 2-core AMD
+  EPYC): load noise 14 %, 4 ms peak 1.14 x the added-mass model's at 0.3750 s, speed lost
+  20 / 40 ms after entry 0.66 / 1.45 m/s (model 0.60 / 1.38). Three warnings remain: the jets along the wedge reach
   Mach 0.17 (Wagner's jet runs at about twice the spreading speed), a jet tip particle in
   tension is 4.0 % below rho0, and one fluid centre is found 0.06 dx inside the wedge at first
   contact (docs/schemes.md).

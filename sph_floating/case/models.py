@@ -122,6 +122,13 @@ class Numerics(Model):
         "1 / (2 dx^2)), the denominator floored at a fully wetted wall's kernel sum, so that support the fluid "
         "leaves empty counts as air at zero pressure. Default: from the scheme.",
     )
+    body_tension: Literal["clipped", "allowed"] = Field(
+        None, description="What a body's load does with tension at its surface. 'clipped': the load integrates "
+        "max(p, 0) of the surface pressure, so a body is never pulled by the water (as walls with wall_tension: "
+        "clipped never pull it; the load then conserves momentum with the fluid's wall pairs: docs/schemes.md, "
+        "'Body tension'). 'allowed': the surface pressure as interpolated, suction included (Doring et al.). "
+        "Default: from the scheme.",
+    )
     wall_tension: Literal["clipped", "allowed"] = Field(
         None, description="What a wall does with the fluid's tension. 'clipped': a wall never pulls: its "
         "extrapolated pressure is floored at 0 and a fluid particle in tension is not drawn toward it (the "

@@ -23,6 +23,7 @@ DORING_DELTA = {
     "density_diffusion": {"delta": 0.1, "form": "hydrostatic"},
     "tension": "allowed",
     "body_pressure": "half_space",
+    "body_tension": "allowed",
     "wall_tension": "clipped",
     "wall_volume": "from_mass",
 }
@@ -41,6 +42,7 @@ SCHEMES: dict[str, dict] = {
         "density_diffusion": False,
         "tension": "allowed",
         "body_pressure": "shepard",
+        "body_tension": "allowed",
         "wall_tension": "clipped",
         "wall_volume": "from_mass",
     },
@@ -53,7 +55,11 @@ SCHEMES: dict[str, dict] = {
     # for every scene"). Its walls keep the fixed mass: wall_volume: constant (Adami et al. 2012)
     # holds a still tank's floor but lost 2.6 % of the 2.5 mm free-fall wedge's force coefficient
     # (docs/schemes.md, "Wall volume").
-    "wendland_hydrostatic": {**DORING_DELTA, "kernel": "wendland_c2", "h_over_dx": 1.5},
+    # Its bodies are never pulled by the water (body_tension: clipped), as its walls never pull the
+    # water: the symmetric free-fall wedge's load is then 0.97 of what the fluid's wall pairs gave
+    # (0.85-0.88 with suction at 5 mm) and its C +2.4 / +2.9 % at 5 / 2.5 mm (docs/schemes.md,
+    # "Body tension").
+    "wendland_hydrostatic": {**DORING_DELTA, "kernel": "wendland_c2", "h_over_dx": 1.5, "body_tension": "clipped"},
     # Wendland C2 at h = 2 dx with the renormalised delta-SPH and tension clipped: gravity waves
     # within 2 % of linear theory and a hydrostatic still tank. With Shepard's surface pressure
     # its free-fall wedge lost 1.8 x the model's speed in 20 ms; with the half-space sum it follows
@@ -67,6 +73,7 @@ SCHEMES: dict[str, dict] = {
         "density_diffusion": {"delta": 0.1, "form": "renormalised"},
         "tension": "clipped",
         "body_pressure": "half_space",
+        "body_tension": "allowed",
         "wall_tension": "clipped",
         "wall_volume": "from_mass",
     },

@@ -24,7 +24,7 @@ class Bodies(Component):
 
     def __init__(self, scene):
         self.scene = scene
-        self.coupling = BodyCoupling(scene.bodies, scene.gravity)
+        self.coupling = BodyCoupling(scene.bodies, scene.gravity, scene.case.numerics.body_tension == "clipped")
         self.state, self.rates = self.coupling.state, self.coupling.rates
         self.drives_flow = any(b.spec.motion == "prescribed" for b in scene.bodies)
         self.accel_scale = None

@@ -9,11 +9,16 @@ from __future__ import annotations
 
 import numpy as np
 
+MAX_TENSION_ROUNDS = 8  # solves per body and evaluation with clipped tension (measured: 2, at times 3)
+
 
 class BodyCoupling:
-    def __init__(self, bodies, gravity: float):
+    def __init__(self, bodies, gravity: float, clip_tension: bool = False):
         self.bodies = bodies
         self.gravity = gravity
+        # numerics.body_tension: clipped: the load integrates max(p_s, 0), as walls that never pull
+        # the fluid are never pulled by it (the load then conserves momentum with the fluid)
+        self.clip_tension = clip_tension
         n = len(bodies)
         init = [b.initial_state() for b in bodies]
         self.q = np.array([q for q, _ in init], float).reshape(n, 3)
@@ -39,7 +44,11 @@ class BodyCoupling:
         a_s = J_s u - w^2 r_s is linear in u = (ax, az, alpha). So the generalised fluid load is
         Q = Q0 + K u, and  (M - K) u = Q0 + M g  is solved for the free DOFs. The -K part is the
         fluid mass that the extrapolation attaches to the wall; taking it from the previous
-        evaluation instead is the explicit coupling that blows up light bodies."""
+        evaluation instead is the explicit coupling that blows up light bodies.
+        With clip_tension the load takes max(p_s, 0): the points in tension are left out and the
+        solve repeated until the set of points in tension no longer changes (p_s is linear in u,
+        so each solve is exact for its set; two solves, at times three, on the wedges and boxes
+        measured)."""
         points = [body.surface_world(self.q[k]) for k, body in enumerate(self.bodies)]
         p0, rvec, _ = system.pressure_terms(np.concatenate([pos for pos, _ in points]))
         start = 0
@@ -56,17 +65,26 @@ class BodyCoupling:
             rs = rvec[sl]
             # Q0: pressure without the body's acceleration, plus the known centripetal part
             centripetal = -w * w * r
-            q0 = -(gen * (p0[sl] - (centripetal * rs).sum(1))[:, None]).sum(0)
+            p_base = p0[sl] - (centripetal * rs).sum(1)
             # K u: a_s . R_s with a_s = J_s u, J_s^T R_s = (R_x, R_z, -r_z R_x + r_x R_z)
             jr = np.column_stack([rs[:, 0], rs[:, 1], -r[:, 1] * rs[:, 0] + r[:, 0] * rs[:, 1]])
-            kmat = np.einsum("si,sj->ij", gen, jr)  # gen^T jr without a BLAS call
             mass = np.array([body.props.mass, body.props.mass, body.props.inertia])
-            rhs = q0 + mass * np.array([0.0, -self.gravity, 0.0])
-            u = np.zeros(3)
             free = body.dof_mask > 0
-            if free.any():
-                a = np.diag(mass) - kmat
-                u[free] = np.linalg.solve(a[np.ix_(free, free)], rhs[free])
+            pushing = np.ones(n_pts, bool)  # the points whose pressure the load takes
+            for _ in range(MAX_TENSION_ROUNDS):
+                q0 = -(gen[pushing] * p_base[pushing, None]).sum(0)
+                kmat = np.einsum("si,sj->ij", gen[pushing], jr[pushing])  # gen^T jr without a BLAS call
+                rhs = q0 + mass * np.array([0.0, -self.gravity, 0.0])
+                u = np.zeros(3)
+                if free.any():
+                    a = np.diag(mass) - kmat
+                    u[free] = np.linalg.solve(a[np.ix_(free, free)], rhs[free])
+                if not self.clip_tension:
+                    break
+                now = p_base - (jr * u).sum(1) > 0.0
+                if np.array_equal(now, pushing):
+                    break
+                pushing = now
             load = q0 + kmat @ u
             self.qddot[k] = u
             self.force[k] = load[:2]

@@ -88,8 +88,8 @@ def test_constant_speed_wedge_force_between_von_karman_and_wagner(tmp_path):
     acoustically (a 40 ms round trip at c0 = 30 m/s) and starts up to (2h - dx) / V = 8 ms early,
     so the same run's C moves by 25-40 % with the fit window (docs/schemes.md, "Constant-speed
     wedge"); the free-fall test below holds the loads to the similarity solution instead.
-    Measured 11.54 on the default (wendland_hydrostatic), 12.62 on doring_delta, 13.89 on doring:
-    the margin to von Karman's is 22 %."""
+    Measured 13.17 on the default (wendland_hydrostatic; 11.54 with body_tension allowed), 12.62
+    on doring_delta, 13.89 on doring: the smallest margin to von Karman's is 22 %."""
     dx, V, gap = 0.005, 1.0, 0.0025
     height = 0.2 * math.tan(math.radians(30))
     c = case(tank={"length": 1.0, "height": 0.8},
@@ -127,9 +127,9 @@ def test_body_free_run_is_unchanged_to_round_off():
 def test_free_fall_wedge_against_the_added_mass_model_coarse(tmp_path):
     """The symmetric free-fall wedge (sph_floating/studies/free_fall_wedge.py) at dx = 5 mm, a guard: the 3 ms peak
     within 0.8-1.25 x the model's, the speed's RMS difference over 38 ms within 10 % of the speed
-    the model loses (measured 3.2 %, peak 1.22x, on the default, wendland_hydrostatic, at its
-    automatic c0 of 94 m/s; 2.3 %, 1.17x on doring_delta; 8.5 % on the paper's doring at c0 =
-    34.6 m/s, before the entry's c0). The validation
+    the model loses (measured 1.4 %, peak 1.11x, on the default, wendland_hydrostatic, at its
+    automatic c0 of 94 m/s; 3.2 %, 1.22x with body_tension allowed; 2.3 %, 1.17x on doring_delta;
+    8.5 % on the paper's doring at c0 = 34.6 m/s, before the entry's c0). The validation
     is the slow test at 2.5 mm (tests/validation/test_free_fall_wedge.py)."""
     r = symmetric_drop(tmp_path / "run", 0.005)
     assert 0.8 <= r["peak_ratio"] <= 1.25, r["peak_ratio"]

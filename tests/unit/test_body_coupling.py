@@ -99,3 +99,45 @@ def test_only_the_free_degrees_of_freedom_move():
     u = coupling.qddot[0]
     assert u[0] == 0.0 and u[2] == 0.0
     assert u[1] == pytest.approx((force[1] - mass * G) / (mass + 30.0 * 2 * W), rel=1e-9)
+
+
+class PushingPressure(PrescribedPressure):
+    """The same field raised by 10 kPa: positive on the whole outline."""
+
+    def pressure_terms(self, points):
+        p0, r, wsum = super().pressure_terms(points)
+        return p0 + 1e4, r, wsum
+
+
+def test_clipped_tension_loads_the_body_with_the_pushing_pressure_only():
+    """numerics.body_tension: clipped: the load is -sum_s l_s g_s max(p_s, 0), with p_s = p0_s - a_s . R_s
+    at the accelerations that load gives (the solve is repeated without the points in tension until
+    their set holds), and Newton's law holds for it. Where the pressure pushes everywhere the
+    clipped load is the allowed one."""
+    lam = 30.0
+    _, rigid = box_coupling()
+    clipped = BodyCoupling([rigid], G, clip_tension=True)
+    pos, normals = rigid.surface_world(clipped.q[0])
+    fluid = PrescribedPressure(clipped.q[0, :2], lam, normals)
+    clipped.after_fluid(0.0, fluid)
+    u = clipped.qddot[0]
+    r = pos - clipped.q[0, :2]
+    a_s = u[:2] + u[2] * np.column_stack([-r[:, 1], r[:, 0]])  # a + alpha x r (the box does not spin)
+    p0, rv, _ = fluid.pressure_terms(pos)
+    p_s = p0 - (a_s * rv).sum(1)
+    assert (p_s < 0).sum() >= 3 and (p_s > 0).sum() >= 3  # the field pulls on part of the top
+    push = np.maximum(p_s, 0.0) * rigid.surf_length
+    lever = r[:, 0] * normals[:, 1] - r[:, 1] * normals[:, 0]
+    assert clipped.force[0] == pytest.approx(-(normals * push[:, None]).sum(0), rel=1e-9)
+    assert clipped.moment[0] == pytest.approx(-(lever * push).sum(), rel=1e-9, abs=1e-9)
+    mass, inertia = rigid.props.mass, rigid.props.inertia
+    assert clipped.force[0] == pytest.approx(mass * (u[:2] - [0.0, -G]), rel=1e-9)
+    assert clipped.moment[0] == pytest.approx(inertia * u[2], rel=1e-9, abs=1e-9)
+    allowed, _ = box_coupling()
+    allowed.after_fluid(0.0, fluid)
+    assert abs(allowed.force[0][1] - clipped.force[0][1]) > 1.0  # the suction it leaves out [N/m]
+
+    pushing = PushingPressure(clipped.q[0, :2], lam, normals)
+    clipped.after_fluid(0.0, pushing)
+    allowed.after_fluid(0.0, pushing)
+    assert np.allclose(clipped.qddot[0], allowed.qddot[0], rtol=1e-12, atol=0.0)

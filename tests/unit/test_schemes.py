@@ -16,7 +16,7 @@ from sph_floating.report import scheme_line
 from ..conftest import small_tank
 
 FIELDS = ("kernel", "h_over_dx", "cfl", "force_cfl", "viscosity_alpha", "density_diffusion", "tension", "body_pressure",
-          "wall_tension", "wall_volume")
+          "body_tension", "wall_tension", "wall_volume")
 
 
 @pytest.mark.parametrize("name", list(SCHEMES))

@@ -15,11 +15,12 @@ def test_free_fall_wedge_follows_the_added_mass_model(tmp_path):
     - dx / (2V) (if the fluid acts as if its surface were at its top row, half a spacing below the
     nominal one, the entry comes that much later) to 20 ms + tau.
     The 3 ms peak within 0.8-1.25 x the model's. Measured on the default, wendland_hydrostatic
-    (automatic c0 94 m/s): 1.3 %, 0.623 m/s, peak 1.10x; on doring_delta 1.1 %, 0.626 m/s, 1.07x; on
+    (automatic c0 94 m/s, body_tension clipped): 1.5 %, 0.640 m/s, peak 1.08x (with the load's
+    suction, body_tension allowed: 1.3 %, 0.623 m/s, 1.10x); on doring_delta 1.1 %, 0.626 m/s, 1.07x; on
     the paper's doring (at c0 = 34.6 m/s, before the entry's c0): 2.3 %, 0.648 m/s, 1.13x. The
     coefficient whose model best fits the speed (the force coefficient through the speed:
-    docs/schemes.md) within issue 12's 5 % of Zhao & Faltinsen's 14.1: measured 14.03
-    (doring_delta 14.14, doring 14.40)."""
+    docs/schemes.md) within issue 12's 5 % of Zhao & Faltinsen's 14.1: measured 14.51
+    (allowed 14.03, doring_delta 14.14, doring 14.40)."""
     dx = 0.0025
     r = symmetric_drop(tmp_path / "run", dx)
     assert 0.8 <= r["peak_ratio"] <= 1.25, r["peak_ratio"]
