@@ -12,22 +12,25 @@ scripts/still_water_report.py. Before the measured run the fluid's positions can
               damped by --damping each step (dynamic relaxation), then the velocities set to zero
               and the densities kept.
 The measured run starts from rest (v = 0) with the --set overrides (e.g. numerics.viscosity_alpha=0.1);
-packing and relaxation use the case's own numerics. A diagnostic, not part of the build: the packing
-is pairwise numpy (O(N^2), seconds for this tank's 1 500 particles).
+packing and relaxation use the case's own numerics and kernel. A diagnostic, not part of the build: the
+packing sums over every pair (O(N^2), a fraction of a second a step for this tank's 1 500 particles).
 """
 
 from __future__ import annotations
 
 import argparse
+import copy
 import math
 import sys
 from pathlib import Path
 
 import numpy as np
+from numba import njit, prange
 
 from sph_floating.build import build_scene
 from sph_floating.case.loading import apply_overrides, load_case_data, parse_overrides, validate_case
 from sph_floating.geometry import lattice
+from sph_floating.kernels.smoothing import KERNELS, kernel_dwdr
 from sph_floating.run import execute
 from sph_floating.schedules import IterationInterval
 from sph_floating.simulation import Simulation
@@ -36,21 +39,30 @@ sys.path.insert(0, str(Path(__file__).parent))
 from still_water_report import report  # noqa: E402
 
 
-def wendland_c2_dwdr(r: np.ndarray, h: float) -> np.ndarray:
-    """dW/dr of the 2D Wendland C2 kernel, W = 7 / (4 pi h^2) (1 - q/2)^4 (2q + 1), q = r / h < 2."""
-    q = r / h
-    return 7.0 / (4.0 * np.pi * h**3) * (-5.0 * q * np.clip(1.0 - 0.5 * q, 0.0, None) ** 3)
+@njit(parallel=True, cache=True)
+def kernel_gradient_sums(x, others, h, kind, out):
+    """out_i = sum_j grad_i W_ij over every point j of `others` (x_i itself gives 0), pairwise."""
+    for i in prange(x.shape[0]):
+        gx = 0.0
+        gz = 0.0
+        for j in range(others.shape[0]):
+            dx = x[i, 0] - others[j, 0]
+            dz = x[i, 1] - others[j, 1]
+            r = np.sqrt(dx * dx + dz * dz)
+            if 0.0 < r < 2.0 * h:
+                f = kernel_dwdr(r, h, kind) / r
+                gx += f * dx
+                gz += f * dz
+        out[i, 0] = gx
+        out[i, 1] = gz
 
 
-def pack(x: np.ndarray, fixed: np.ndarray, dx: float, h: float, steps: int, seed: int = 1) -> np.ndarray:
+def pack(x: np.ndarray, fixed: np.ndarray, dx: float, h: float, kind: int, steps: int, seed: int = 1) -> np.ndarray:
     x = x + 0.2 * dx * np.random.default_rng(seed).uniform(-1.0, 1.0, x.shape)
+    grad = np.empty_like(x)
     for _ in range(steps):
-        others = np.concatenate([x, fixed])
-        d = x[:, None, :] - others[None, :, :]
-        r = np.sqrt((d**2).sum(-1))
-        with np.errstate(invalid="ignore", divide="ignore"):
-            grad = np.where(r[..., None] > 0.0, (wendland_c2_dwdr(r, h) / r)[..., None] * d, 0.0)
-        step = -0.5 * h * h * dx * dx * grad.sum(1)
+        kernel_gradient_sums(x, np.concatenate([x, fixed]), h, kind, grad)
+        step = -0.5 * h * h * dx * dx * grad
         size = np.sqrt((step**2).sum(1))[:, None]
         x = x + step * np.minimum(1.0, 0.05 * dx / np.maximum(size, 1e-30))
     return x
@@ -68,7 +80,7 @@ def main() -> None:
 
     data = load_case_data(Path(__file__).parents[1] / "cases" / "still_water.yaml")
     timing = [("time.output_every", 0.05), ("output.vtu", False)]
-    base = validate_case(apply_overrides(dict(data), [("time.t_end", args.relax or 1.0), *timing]))
+    base = validate_case(apply_overrides(copy.deepcopy(data), [("time.t_end", args.relax or 1.0), *timing]))
     scene = build_scene(base)
     if len(base.fluid.blocks) != 1:
         raise SystemExit("this diagnostic expects the still tank's one block")
@@ -76,12 +88,10 @@ def main() -> None:
     depth, length = base.fluid.blocks[0].z[1], base.tank.length
     x = scene.x[:nf].copy()
     rho = scene.rho[:nf].copy()
-    if base.numerics.kernel != "wendland_c2" and args.pack:
-        raise SystemExit("--pack is written for the Wendland C2 kernel")
     if args.pack:
         n = math.ceil(2.0 * h / dx - 1e-9)  # the lid is as deep as the support
         lid = lattice(-n * dx, length + n * dx, depth, depth + n * dx, dx)
-        x = pack(x, np.concatenate([scene.x[nf:], lid]), dx, h, args.pack)
+        x = pack(x, np.concatenate([scene.x[nf:], lid]), dx, h, KERNELS[base.numerics.kernel], args.pack)
         p = scene.rho0 * scene.gravity * np.maximum(depth - x[:, 1], 0.0)  # hydrostatic at the new depth
         rho = scene.rho0 * (1.0 + p / scene.b) ** (1.0 / 7.0)
     if args.relax:
@@ -93,7 +103,7 @@ def main() -> None:
         print(f"relaxed {args.relax} s ({sim.step} steps): largest speed left "
               f"{np.sqrt((sim.system.v[:nf] ** 2).sum(1)).max():.2e} m/s")
 
-    case = validate_case(apply_overrides(dict(data), [("time.t_end", args.t_end), *timing, *parse_overrides(args.set)]))
+    case = validate_case(apply_overrides(copy.deepcopy(data), [("time.t_end", args.t_end), *timing, *parse_overrides(args.set)]))
     measured = build_scene(case)
     measured.x[:nf], measured.rho[:nf] = x, rho
     execute(case, args.out, quiet=True, scene=measured)
