@@ -14,13 +14,11 @@ description: >
   body plus the entry speed V = 3.459 m/s, with dc/dt = pi V / (2 tan 25 deg) = 11.65 m/s the
   speed at which the wetted surface spreads on the flatter (25 deg) side: 267.6 m/s. On the
   default scheme (wendland_hydrostatic: Wendland C2, h = 1.5 dx, delta-SPH, half-space body
-  pressure, a body the water never pulls) at dx = 5 mm (51 000 particles, 5 488 steps, 96-109 s
-  on a 2-core AMD EPYC): load noise 13 %, 4 ms peak 1.12 x the added-mass model's at 0.3706 s,
-  speed lost 20 / 40 ms after entry 0.67 / 1.42 m/s (model 0.60 / 1.38); the jets stay below
-  Mach 0.07 and the density within 1.1 % of rho0. One warning remains: a fluid centre pressed
-  up to 0.08 dx inside the wedge's surface at 0.389 s, for 9 checks (at c0 = 250 / 267.0 /
-  285 m/s: 0.001 / none / 0.09 dx), far from the body's first particle layer, 0.5 dx in
-  (docs/schemes.md, "c0 from Wagner's jet").
+  pressure, a body the water never pulls, walls that damp the water's normal approach) at
+  dx = 5 mm (51 000 particles, 5 480 steps, 162 s on a 2-core AMD EPYC on a day when the
+  scheme before took the same, 96-109 s the day before): no warning; load noise 12 %, 4 ms peak 1.03 x the added-mass model's at 0.3679 s (the
+  model's: 0.3708 s), speed lost 20 / 40 ms after entry 0.66 / 1.42 m/s (model 0.60 / 1.38)
+  (docs/schemes.md, "Wall dissipation").
 tank: {length: 2.0, height: 1.0}
 fluid:
   density: 1000.0

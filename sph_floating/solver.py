@@ -42,6 +42,9 @@ class FluidSystem:
         # walls that never pull: wall pressure floored at 0, p_i / rho_i^2 floored at 0 in wall pairs
         self.wall_floor = 0.0 if num.wall_tension == "clipped" else -np.inf
         self.wall_constant_volume = num.wall_volume == "constant"
+        # walls damp the fluid's normal approach as a mirrored fluid neighbour would (kernels.fluid.fluid_rates)
+        self.wall_mirror = num.wall_dissipation == "mirrored"
+        self.wall_normal = np.zeros((nf, 2)) if self.wall_mirror else fk.NO_WALL_NORMAL
         self.wall_rest_mass = s.m[nf:].copy()  # the build's rho0 dx^2; with constant volume m[nf:] follows rho
         # body surface pressure: Shepard's denominator, or floored at a fully wetted wall's sum
         # of W (half the plane at number density 1 / dx^2), so empty support counts as p = 0
@@ -84,8 +87,8 @@ class FluidSystem:
             fk.renormalised_density_gradient(nf, self.x, self.rho, self.m, s.h, self.kernel, *self.neighbours.args,
                                              self.grad_rho, self.scratch[1])
         fk.fluid_rates(nf, self.x, self.v, self.rho, self.p, self.m, s.h, self.kernel, self.alpha, self.riemann_eta, s.c0,
-                       *self.gravity, *self.neighbours.args, self.delta, self.grad_rho, self.wall_floor, self.acc,
-                       self.drho, *self.scratch)
+                       *self.gravity, *self.neighbours.args, self.delta, self.grad_rho, self.wall_floor, self.wall_mirror,
+                       self.wall_normal, self.acc, self.drho, *self.scratch)
         for comp in self.components:
             comp.after_fluid(t, self)
         self.fresh = True
@@ -114,6 +117,18 @@ class FluidSystem:
         fk.extrapolation_terms(np.ascontiguousarray(points), 0, *self.neighbours.for_points(self.x, points), self.x, self.rho,
                                self.p, self.scene.h, self.kernel, *self.gravity, floor, p0, r, wsum)
         return p0, r, wsum
+
+    def wall_dissipation_load(self, start: int, stop: int, centre) -> np.ndarray:
+        """(Fx, Fz, M about centre) that the mirrored wall dissipation of the rates just evaluated
+        puts on boundary particles start..stop-1 (a body's); zeros without it."""
+        if not self.wall_mirror:
+            return np.zeros(3)
+        f = np.zeros((stop - start, 2))
+        fk.wall_dissipation_reaction(start, stop, self.nf, self.x, self.v, self.rho, self.m, self.scene.h, self.kernel,
+                                     self.alpha, self.riemann_eta, self.scene.c0, self.wall_normal,
+                                     *self.neighbours.args, f)
+        r = self.x[start:stop] - np.asarray(centre)
+        return np.array([*f.sum(0), (r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]).sum()])
 
     # --- diagnostics -------------------------------------------------------------------------
     def max_speed(self) -> float:

@@ -151,6 +151,14 @@ class Numerics(Model):
         "Hu & Adams 2012), so a wall's push balances a hydrostatic column (measured against the presets: "
         "docs/schemes.md, 'Wall volume'). Default: from the scheme.",
     )
+    wall_dissipation: Literal["mirrored", "none"] = Field(
+        None, description="Whether walls take part in the dissipation (artificial viscosity or Riemann). "
+        "'mirrored': a fluid-wall pair is damped as a fluid pair whose partner moves with the free-slip mirror "
+        "of the fluid particle's velocity, so the wall resists the normal approach, not the slide along it, and "
+        "does so also where the fluid's pressure is zero (a particle drifting onto a clipped wall meets no "
+        "pressure there: docs/schemes.md, 'Wall dissipation'). 'none': only fluid pairs are damped (Doring et "
+        "al.). Default: from the scheme.",
+    )
     wall_layers: int | None = Field(
         None, ge=1, le=10,
         description="Layers of boundary particles; default covers the kernel support 2h.",

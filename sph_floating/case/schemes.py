@@ -24,6 +24,7 @@ DORING = {
     "body_tension": "allowed",
     "wall_tension": "clipped",
     "wall_volume": "from_mass",
+    "wall_dissipation": "none",
 }
 
 # The paper's scheme with delta-SPH (Molteni & Colagrossi 2009) in its
@@ -49,8 +50,12 @@ SCHEMES: dict[str, dict] = {
     # Its bodies are never pulled by the water (body_tension: clipped), as its walls never pull the
     # water: the symmetric free-fall wedge's load is then 0.97 of what the fluid's wall pairs gave
     # (0.85-0.88 with suction at 5 mm) and its C +2.4 / +2.9 % at 5 / 2.5 mm (docs/schemes.md,
-    # "Body tension").
-    "wendland_hydrostatic": {**DORING_DELTA, "kernel": "wendland_c2", "h_over_dx": 1.5, "body_tension": "clipped"},
+    # "Body tension"). Its walls damp the water's normal approach as a mirrored fluid neighbour would
+    # (wall_dissipation: mirrored), the body taking the reaction: a particle drifting onto a wall
+    # at zero pressure crossed the main job's wedge face by 0.08 dx, as nothing else pushes there
+    # (docs/schemes.md, "Wall dissipation").
+    "wendland_hydrostatic": {**DORING_DELTA, "kernel": "wendland_c2", "h_over_dx": 1.5, "body_tension": "clipped",
+                             "wall_dissipation": "mirrored"},
     # Wendland C2 at h = 2 dx with the renormalised delta-SPH and tension clipped: gravity waves
     # within 2 % of linear theory and a hydrostatic still tank. With Shepard's surface pressure
     # its free-fall wedge lost 1.8 x the model's speed in 20 ms; with the half-space sum it follows
@@ -68,6 +73,7 @@ SCHEMES: dict[str, dict] = {
         "body_tension": "allowed",
         "wall_tension": "clipped",
         "wall_volume": "from_mass",
+        "wall_dissipation": "none",
     },
 }
 

@@ -48,7 +48,8 @@ class BodyCoupling:
         With clip_tension the load takes max(p_s, 0): the points in tension are left out and the
         solve repeated until the set of points in tension no longer changes (p_s is linear in u,
         so each solve is exact for its set; two solves, at times three, on the wedges and boxes
-        measured)."""
+        measured). The walls' share of the dissipation (numerics.wall_dissipation: mirrored),
+        explicit, is added to Q0."""
         points = [body.surface_world(self.q[k]) for k, body in enumerate(self.bodies)]
         p0, rvec, _ = system.pressure_terms(np.concatenate([pos for pos, _ in points]))
         start = 0
@@ -71,11 +72,13 @@ class BodyCoupling:
             mass = np.array([body.props.mass, body.props.mass, body.props.inertia])
             weight = mass * np.array([0.0, -self.gravity, 0.0])
             free = body.dof_mask > 0
+            # the walls' share of the dissipation, with numerics.wall_dissipation: mirrored (else 0)
+            q_diss = system.wall_dissipation_load(body.start, body.stop, self.q[k, :2])
             pushing = np.ones(n_pts, bool)  # the points whose pressure the load takes
             for _ in range(MAX_TENSION_ROUNDS):
                 q0 = -(gen[pushing] * p_base[pushing, None]).sum(0)
                 kmat = np.einsum("si,sj->ij", gen[pushing], jr[pushing])  # gen^T jr without a BLAS call
-                rhs = q0 + weight
+                rhs = q0 + q_diss + weight
                 u = np.zeros(3)
                 if free.any():
                     a = np.diag(mass) - kmat
@@ -86,7 +89,7 @@ class BodyCoupling:
                 if np.array_equal(now, pushing):
                     break
                 pushing = now
-            load = q0 + kmat @ u
+            load = q0 + q_diss + kmat @ u
             self.qddot[k] = u
             self.force[k] = load[:2]
             self.moment[k] = load[2]

@@ -90,6 +90,21 @@ def rates_scratch(nf, n_particles):
 
 
 NO_GRADIENT = np.zeros((1, 2))  # fluid_rates' grad when delta = 0
+NO_WALL_NORMAL = np.zeros((1, 2))  # fluid_rates' wall_normal without wall_mirror
+
+
+@njit(inline="always", cache=True)
+def _mirror_dissipation(vx, vz, nx, nz, dx, dz, r2, rho_i, rho_j, h, visc, eta, c0):
+    """Pi_ij of a fluid-wall pair (fluid i, wall j; v = v_i - v_j, n = n_i, (dx, dz) = x_ij) on the
+    free-slip mirror velocity: v_ij* . x_ij = 2 (v . n)(n . x_ij); 0 unless the pair closes."""
+    vg = 2.0 * (vx * nx + vz * nz) * (nx * dx + nz * dz)
+    if vg >= 0.0:
+        return 0.0
+    rho_ij = 0.5 * (rho_i + rho_j)
+    if eta > 0.0:
+        du = -vg / max(np.sqrt(r2), 1e-12 * h)
+        return rho_ij * min(eta * du, c0) * du / (rho_i * rho_j)
+    return -visc * vg / ((r2 + 0.01 * h * h) * rho_ij)
 
 
 @njit(parallel=True, cache=True)
@@ -105,11 +120,11 @@ def _sum_chunks(partial, nf, n_columns):
 
 @njit(parallel=True, cache=True)
 def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_nbr, delta, grad, wall_floor,
-                acc, drho, p_over_rho2, partial):
+                wall_mirror, wall_normal, acc, drho, p_over_rho2, partial):
     """Weakly-compressible Euler equations, symmetric SPH form, F_ij = dW/dr / r (grad_i W_ij = F_ij x_ij):
         dv_i/dt   = g - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) F_ij x_ij
         drho_i/dt = sum_j m_j v_ij . x_ij F_ij  [+ delta h c0 sum_j psi_ij . x_ij F_ij V_j]
-    Pi_ij acts on approaching fluid pairs only (walls are free-slip). With eta = 0 it is Monaghan's
+    Pi_ij acts on approaching fluid pairs (on wall pairs only with wall_mirror, below). With eta = 0 it is Monaghan's
         Pi_ij = -alpha c0 mu_ij / rho_ij,  mu_ij = h v_ij . x_ij / (r^2 + 0.01 h^2);
     with eta > 0 the dissipation of the low-dissipation Riemann solver (Zhang, Hu & Adams 2017):
         Pi_ij = 2 P_d / (rho_i rho_j),  P_d = rho_ij beta dU / 2,  beta = min(eta dU, c0),
@@ -118,6 +133,13 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
     rho_ij is the pair's mean density. Against a wall the pair uses max(p_i / rho_i^2, wall_floor):
     wall_floor = 0, walls repel or do nothing, never attract; -inf, walls carry tension too (walls
     get no rates).
+    wall_mirror: fluid-wall pairs are damped too, with the wall particle's velocity replaced by
+    the free-slip mirror of i's, v_j* = v_i - 2 ((v_i - v_j) . n_i) n_i: the pair closes at the
+    normal approach only, v_ij* . x_ij = 2 ((v_i - v_j) . n_i)(n_i . x_ij), so sliding along a wall
+    is not resisted, approaching it is, also at zero pressure (where a clipped wall does not push).
+    n_i = -sum_w F_iw x_iw / |.|, the direction away from the walls in i's support, is kept in
+    wall_normal (nf x 2; zero without wall neighbours) for the walls' reaction
+    (wall_dissipation_reaction); wall_normal is not touched without wall_mirror.
     delta-SPH (delta > 0): psi_ij = 2 (rho_j - rho_i) x_ji / r^2 - (G_i + G_j), zero on a density
     field that is linear with gradient G: G = rho0 g / c0^2 everywhere ('hydrostatic': Molteni &
     Colagrossi 2009 without the hydrostatic part, Fourtakas et al. 2019) or the renormalised
@@ -146,6 +168,27 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
             ax = 0.0
             az = 0.0
             dr = 0.0
+            nwx = 0.0
+            nwz = 0.0
+            if wall_mirror:
+                # the wall particles end the row (ascending indices, boundary after fluid)
+                k = n_nbr[i] - 1
+                while k >= 0 and nbr[i, k] >= nf:
+                    j = nbr[i, k]
+                    dx = px - x[j, 0]
+                    dz = pz - x[j, 1]
+                    r2 = dx * dx + dz * dz
+                    if r2 < r2max:
+                        f = kernel_gradient_factor(np.sqrt(r2), inv_h, kernel)
+                        nwx -= f * dx
+                        nwz -= f * dz
+                    k -= 1
+                nn = np.sqrt(nwx * nwx + nwz * nwz)
+                if nn > 0.0:
+                    nwx /= nn
+                    nwz /= nn
+                wall_normal[i, 0] = nwx
+                wall_normal[i, 1] = nwz
             for k in range(n_nbr[i]):
                 j = nbr[i, k]
                 if j < i:
@@ -163,6 +206,9 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
                 if j >= nf:
                     # fluid-wall pair: with wall_floor = 0 a particle in tension is not drawn to the wall
                     cf = (max(pr_i, wall_floor) + p_over_rho2[j]) * f
+                    if wall_mirror:
+                        cf += _mirror_dissipation(vix - v[j, 0], viz - v[j, 1], nwx, nwz, dx, dz, r2, rho_i, rho[j],
+                                                  h, visc, eta, c0) * f
                     ax -= m_j * cf * dx
                     az -= m_j * cf * dz
                     dr += m_j * vf
@@ -373,5 +419,35 @@ def wall_reaction(start, stop, nf, x, rho, p, m, h, kernel, wall_floor, nbr, n_n
                                                                                                  kernel)
             fx += cf * dx
             fz += cf * dz
+        out[j - start, 0] = m[j] * fx
+        out[j - start, 1] = m[j] * fz
+
+
+@njit(parallel=True, cache=True)
+def wall_dissipation_reaction(start, stop, nf, x, v, rho, m, h, kernel, alpha, eta, c0, wall_normal, nbr, n_nbr, out):
+    """The force that the mirrored wall dissipation of fluid_rates (wall_mirror) puts on boundary
+    particles start..stop-1, minus what the fluid feels from them:
+        f_j = sum_i m_i m_j Pi*_ij F_ij (x_i - x_j)
+    with the fluid particle's n_i of that evaluation (boundary rows list fluid only). A body adds
+    it to its surface-pressure load, so that the fluid and the body exchange this momentum."""
+    r2max = 4.0 * h * h
+    inv_h = 1.0 / h
+    visc = alpha * c0 * h
+    for j in prange(start, stop):
+        fx = 0.0
+        fz = 0.0
+        for k in range(n_nbr[j]):
+            i = nbr[j, k]
+            dx = x[i, 0] - x[j, 0]
+            dz = x[i, 1] - x[j, 1]
+            r2 = dx * dx + dz * dz
+            if r2 >= r2max:
+                continue
+            pi = _mirror_dissipation(v[i, 0] - v[j, 0], v[i, 1] - v[j, 1], wall_normal[i, 0], wall_normal[i, 1], dx, dz,
+                                     r2, rho[i], rho[j], h, visc, eta, c0)
+            if pi != 0.0:
+                cf = m[i] * pi * kernel_gradient_factor(np.sqrt(r2), inv_h, kernel)
+                fx += cf * dx
+                fz += cf * dz
         out[j - start, 0] = m[j] * fx
         out[j - start, 1] = m[j] * fz

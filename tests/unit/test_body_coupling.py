@@ -29,14 +29,18 @@ A0, B, E, C = 300.0, 50.0, -2000.0, 4000.0  # p0 = A0 + B x + E z + C x z  [Pa]
 class PrescribedPressure:
     """Stands in for the fluid system: the pressure terms of kernels.fluid.extrapolation_terms."""
 
-    def __init__(self, centre, lam=0.0, normals=None):
+    def __init__(self, centre, lam=0.0, normals=None, dissipation=(0.0, 0.0, 0.0)):
         self.centre, self.lam, self.normals = np.asarray(centre, float), lam, normals
+        self.dissipation = np.asarray(dissipation, float)  # the walls' share of the dissipation: (Fx, Fz, M)
 
     def pressure_terms(self, points):
         x, z = (points - self.centre).T
         p0 = A0 + B * x + E * z + C * x * z
         r = np.zeros_like(points) if self.normals is None else -self.lam * self.normals
         return p0, r, np.ones(len(points))
+
+    def wall_dissipation_load(self, start, stop, centre):
+        return self.dissipation.copy()
 
 
 def box_coupling(**body):
@@ -88,6 +92,24 @@ def test_a_known_added_mass_gives_the_analytic_accelerations():
     assert 0.5 < added[1] / mass < 2.0
     assert coupling.force[0] == pytest.approx(mass * (u[:2] - [0.0, -G]), rel=1e-9)
     assert coupling.moment[0] == pytest.approx(inertia * u[2], rel=1e-9)
+
+
+def test_the_walls_dissipation_is_a_load_with_the_pressure():
+    """The reaction of the mirrored wall dissipation (solver.FluidSystem.wall_dissipation_load) is an
+    explicit load: with the added mass of the test above, each DOF gets (pressure + dissipation
+    load) / (M + added), and the recorded load includes it."""
+    coupling, rigid = box_coupling()
+    lam, dissipation = 30.0, np.array([3.0, -7.0, 0.2])
+    normals = rigid.surface_world(coupling.q[0])[1]
+    coupling.after_fluid(0.0, PrescribedPressure(coupling.q[0, :2], lam, normals, dissipation))
+    mass, inertia = rigid.props.mass, rigid.props.inertia
+    added = lam * np.array([2 * H, 2 * W, 2 * midpoint_square_sum(W, DX) + 2 * midpoint_square_sum(H, DX)])
+    force, moment = exact_loads()
+    u = coupling.qddot[0]
+    assert u[0] == pytest.approx((force[0] + 3.0) / (mass + added[0]), rel=1e-9)
+    assert u[1] == pytest.approx((force[1] - 7.0 - mass * G) / (mass + added[1]), rel=1e-9)
+    assert u[2] == pytest.approx((moment + 0.2) / (inertia + added[2]), rel=1e-9)
+    assert coupling.force[0] == pytest.approx(mass * (u[:2] - [0.0, -G]), rel=1e-9)
 
 
 def test_only_the_free_degrees_of_freedom_move():

@@ -45,7 +45,8 @@ def rates(x, v, rho, m, kernel, gravity=GRAVITY, alpha=0.1, delta=None, eta=0.0)
     if delta is not None:
         grad = np.zeros((n, 2))
         fk.renormalised_density_gradient(n, x, rho, m, H, kernel, *lists.args, grad, fk.rates_scratch(n, n)[1])
-    fk.fluid_rates(n, x, v, rho, p, m, H, kernel, alpha, eta, C0, *gravity, *lists.args, delta or 0.0, grad, 0.0, acc, drho,
+    fk.fluid_rates(n, x, v, rho, p, m, H, kernel, alpha, eta, C0, *gravity, *lists.args, delta or 0.0, grad, 0.0, False,
+                   fk.NO_WALL_NORMAL, acc, drho,
                    *fk.rates_scratch(n, n))
     return acc, drho
 
@@ -230,7 +231,7 @@ def test_wall_reaction_is_what_the_fluid_gives_and_the_pressure_times_the_length
     v_all = np.concatenate([v, np.zeros_like(wall)])
     acc, drho = np.zeros((nf, 2)), np.zeros(nf)
     fk.fluid_rates(nf, everything, v_all, rho_all, p, m_all, H, kernel, 0.1, 0.0, C0, 0.0, 0.0, *lists.args, 0.0,
-                   fk.NO_GRADIENT, wall_floor, acc, drho, *fk.rates_scratch(nf, n))
+                   fk.NO_GRADIENT, wall_floor, False, fk.NO_WALL_NORMAL, acc, drho, *fk.rates_scratch(nf, n))
     reaction = np.zeros((len(wall), 2))
     fk.wall_reaction(nf, n, nf, everything, rho_all, p, m_all, H, kernel, wall_floor, *lists.args, reaction)
     given = (m[:, None] * acc).sum(0)
@@ -253,3 +254,41 @@ def test_wall_reaction_is_what_the_fluid_gives_and_the_pressure_times_the_length
         middle = np.abs(wall[:, 0] - 20 * DX) < 5 * DX  # 10 columns, 15 dx from the block's edges
         assert abs(-reaction[middle, 1].sum() / (pressure * 10 * DX) - 1.0) < tolerance, h_over_dx
         assert abs(reaction[middle, 0].sum()) < 1e-9 * pressure * DX
+
+
+@pytest.mark.parametrize("eta", [0.0, 3.0], ids=["artificial_viscosity", "riemann"])
+def test_mirrored_wall_damps_the_approach_as_the_mirror_image_fluid_does(eta):
+    """wall_mirror against the method of images: fluid at rest pressure (p = 0, where a clipped wall
+    does not push) moving at (0.7, -0.3) m/s onto a flat wall gets, from its wall pairs, the
+    acceleration that fluid in the wall's place moving at the mirror velocity (0.7, +0.3) m/s would
+    give it; the slide alone (0.7, 0) m/s is not resisted; without wall_mirror nothing acts. The
+    wall's reaction (wall_dissipation_reaction) is minus what the fluid got, to round-off."""
+    kernel = KERNELS["wendland_c2"]
+    x = lattice(nx=16, nz=6)
+    nf = len(x)
+    wall = wall_under(16)
+    everything = np.concatenate([x, wall])
+    n = len(everything)
+    rho, m, p = np.full(n, RHO0), np.full(n, RHO0 * DX**2), np.zeros(n)
+
+    def wall_rates(v_fluid, mirror, v_wall=(0.0, 0.0), fluid_count=nf):
+        v = np.concatenate([np.tile(v_fluid, (nf, 1)), np.tile(v_wall, (len(wall), 1))])
+        acc, drho = np.zeros((fluid_count, 2)), np.zeros(fluid_count)
+        normal = np.zeros((fluid_count, 2))
+        lists = lists_over(everything[:fluid_count], everything[fluid_count:])
+        fk.fluid_rates(fluid_count, everything, v, rho, p, m, H, kernel, 0.1, eta, C0, 0.0, 0.0, *lists.args, 0.0,
+                       fk.NO_GRADIENT, 0.0, mirror, normal, acc, drho, *fk.rates_scratch(fluid_count, n))
+        reaction = np.zeros((n - fluid_count, 2))
+        fk.wall_dissipation_reaction(fluid_count, n, fluid_count, everything, v, rho, m, H, kernel, 0.1, eta, C0, normal,
+                                     *lists.args, reaction)
+        return acc[:nf], reaction
+
+    assert np.all(wall_rates((0.7, -0.3), False)[0] == 0.0)
+    assert np.abs(wall_rates((0.7, 0.0), True)[0]).max() < 1e-9
+    got, reaction = wall_rates((0.7, -0.3), True)
+    # the images as fluid: every particle fluid, the wall's moving at the mirror velocity
+    image = wall_rates((0.7, -0.3), False, v_wall=(0.7, 0.3), fluid_count=n)[0]
+    assert np.all(got[:, 1] >= 0.0) and got[:, 1].max() > 1.0
+    assert np.allclose(got, image, rtol=0.0, atol=1e-9 * np.abs(image).max())
+    given = (m[:nf, None] * got).sum(0)
+    assert np.allclose(reaction.sum(0), -given, rtol=0.0, atol=1e-9 * np.abs(given).max())
