@@ -88,7 +88,8 @@ def test_constant_speed_wedge_force_between_von_karman_and_wagner(tmp_path):
     acoustically (a 40 ms round trip at c0 = 30 m/s) and starts up to (2h - dx) / V = 8 ms early,
     so the same run's C moves by 25-40 % with the fit window (docs/schemes.md, "Constant-speed
     wedge"); the free-fall test below holds the loads to the similarity solution instead.
-    Measured 13.17 on the default (wendland_hydrostatic; 11.54 with body_tension allowed), 12.62
+    Measured 12.54 on the default (wendland_hydrostatic, walls damping the normal approach since
+    2026-12-22; 13.17 before, 11.54 with body_tension allowed), 12.62
     on doring_delta, 13.89 on doring: the smallest margin to von Karman's is 22 %."""
     dx, V, gap = 0.005, 1.0, 0.0025
     height = 0.2 * math.tan(math.radians(30))
@@ -127,8 +128,9 @@ def test_body_free_run_is_unchanged_to_round_off():
 def test_free_fall_wedge_against_the_added_mass_model_coarse(tmp_path):
     """The symmetric free-fall wedge (sph_floating/studies/free_fall_wedge.py) at dx = 5 mm, a guard: the 3 ms peak
     within 0.8-1.25 x the model's, the speed's RMS difference over 38 ms within 10 % of the speed
-    the model loses (measured 1.1 %, peak 1.17x, on the default, wendland_hydrostatic, at its
-    automatic c0 of 223 m/s, 10 x Wagner's jet; 1.4 %, 1.11x at the 94 m/s of 10 x the spreading
+    the model loses (measured 1.2 %, peak 1.06x, on the default, wendland_hydrostatic, at its
+    automatic c0 of 223 m/s, 10 x Wagner's jet, with walls damping the normal approach; 1.1 %, 1.17x
+    before them; 1.4 %, 1.11x at the 94 m/s of 10 x the spreading
     speed; 3.2 %, 1.22x with body_tension allowed; 2.3 %, 1.17x on doring_delta;
     8.5 % on the paper's doring at c0 = 34.6 m/s, before the entry's c0). The validation
     is the slow test at 2.5 mm (tests/validation/test_free_fall_wedge.py)."""

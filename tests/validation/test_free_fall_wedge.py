@@ -15,8 +15,9 @@ def test_free_fall_wedge_follows_the_added_mass_model(tmp_path):
     - dx / (2V) (if the fluid acts as if its surface were at its top row, half a spacing below the
     nominal one, the entry comes that much later) to 20 ms + tau.
     The 3 ms peak within 0.8-1.25 x the model's. Measured on the default, wendland_hydrostatic
-    (automatic c0 223 m/s, 10 x Wagner's jet; body_tension clipped): 1.0 %, 0.626 m/s, peak 1.04x,
-    C 14.29 (at the 94 m/s of 10 x the spreading speed: 1.5 %, 0.640 m/s, peak 1.08x; with the load's
+    (automatic c0 223 m/s, 10 x Wagner's jet; body_tension clipped; wall_dissipation mirrored,
+    2026-12-22): 1.0 %, 0.633 m/s, peak 1.03x, C 14.29 (before the walls' dissipation: 1.0 %,
+    0.626 m/s, 1.04x; at the 94 m/s of 10 x the spreading speed: 1.5 %, 0.640 m/s, peak 1.08x; with the load's
     suction, body_tension allowed: 1.3 %, 0.623 m/s, 1.10x); on doring_delta 1.1 %, 0.626 m/s, 1.07x; on
     the paper's doring (at c0 = 34.6 m/s, before the entry's c0): 2.3 %, 0.648 m/s, 1.13x. The
     coefficient whose model best fits the speed (the force coefficient through the speed:
