@@ -9,8 +9,10 @@ mean load over a window.
 Every step it takes the wedge's vertical fluid force three ways, from the same state:
   half-space  the surface pressure with the half-space denominator (numerics.body_pressure)
   Shepard     the surface pressure with Shepard's mean
-  reaction    minus what the fluid's pressure pairs give the fluid from the wedge's particles
+  reaction    minus what the fluid's wall pairs give the fluid from the wedge's particles
               (kernels.fluid.wall_reaction): the load that conserves momentum with the fluid
+(with numerics.wall_dissipation: mirrored the walls' dissipation is in all three, as in the run's
+own load)
 and prints their impulses from 3 ms before the entry to 5/10/20/38 ms after it, the model's, and
 the run's own (the form the case names, which moves the wedge). A surface load far from the
 reaction gives the body momentum the fluid did not lose. With --case, the same three loads (both
@@ -67,7 +69,9 @@ class LoadRecorder:
         _, _, acc = body.kinematics(body.surf_mid, c.q[k], c.qdot[k], c.qddot[k])
         p0, r, _ = system.pressure_terms(pos, floor)
         p = p0 - (acc * r).sum(1)
-        return -(normal * (p * body.surf_length)[:, None]).sum(0)
+        # plus the walls' share of the dissipation, as the run's own load (numerics.wall_dissipation)
+        dissipation = system.wall_dissipation_load(body.start, body.stop, c.q[k, :2])[:2]
+        return -(normal * (p * body.surf_length)[:, None]).sum(0) + dissipation
 
     def standoff(self, t_entry: float, level: float, deadrise_deg: float) -> None:
         """Kernel sum and nearest-fluid distance over mid-wetted surface points, every 4 ms."""
@@ -99,8 +103,9 @@ class LoadRecorder:
         system.ensure_fresh(sim.t)
         if self.drop is not None:
             self.standoff(self.drop.entry_time, self.level, self.drop.deadrise_deg)
-        fk.wall_reaction(self.body.start, self.body.stop, system.nf, system.x, system.rho, system.p, system.m,
-                         sim.scene.h, self.kernel, system.wall_floor, *system.neighbours.args, self.reaction)
+        fk.wall_reaction(self.body.start, self.body.stop, system.nf, system.x, system.v, system.rho, system.p, system.m,
+                         sim.scene.h, self.kernel, system.wall_floor, True, system.wall_mirror, system.alpha,
+                         system.riemann_eta, sim.scene.c0, system.wall_normal, *system.neighbours.args, self.reaction)
         half, shepard = (self.surface_force(f) for f in self.floors)
         used = sim.bodies.force[self.index]
         # columns: t, then x and z of: as run, half-space, Shepard, reaction

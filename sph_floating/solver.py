@@ -124,9 +124,9 @@ class FluidSystem:
         if not self.wall_mirror:
             return np.zeros(3)
         f = np.zeros((stop - start, 2))
-        fk.wall_dissipation_reaction(start, stop, self.nf, self.x, self.v, self.rho, self.m, self.scene.h, self.kernel,
-                                     self.alpha, self.riemann_eta, self.scene.c0, self.wall_normal,
-                                     *self.neighbours.args, f)
+        fk.wall_reaction(start, stop, self.nf, self.x, self.v, self.rho, self.p, self.m, self.scene.h, self.kernel,
+                         self.wall_floor, False, True, self.alpha, self.riemann_eta, self.scene.c0, self.wall_normal,
+                         *self.neighbours.args, f)
         r = self.x[start:stop] - np.asarray(centre)
         return np.array([*f.sum(0), (r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]).sum()])
 

@@ -139,7 +139,7 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
     is not resisted, approaching it is, also at zero pressure (where a clipped wall does not push).
     n_i = -sum_w F_iw x_iw / |.|, the direction away from the walls in i's support, is kept in
     wall_normal (nf x 2; zero without wall neighbours) for the walls' reaction
-    (wall_dissipation_reaction); wall_normal is not touched without wall_mirror.
+    (wall_reaction); wall_normal is not touched without wall_mirror.
     delta-SPH (delta > 0): psi_ij = 2 (rho_j - rho_i) x_ji / r^2 - (G_i + G_j), zero on a density
     field that is linear with gradient G: G = rho0 g / c0^2 everywhere ('hydrostatic': Molteni &
     Colagrossi 2009 without the hydrostatic part, Fourtakas et al. 2019) or the renormalised
@@ -395,15 +395,20 @@ def extrapolation_terms(tx, row0, nbr, n_nbr, x, rho, p, h, kernel, gx, gz, wsum
 
 
 @njit(parallel=True, cache=True)
-def wall_reaction(start, stop, nf, x, rho, p, m, h, kernel, wall_floor, nbr, n_nbr, out):
-    """The force that the fluid's pressure pairs of fluid_rates put on boundary particles
-    start..stop-1 (the reaction of what the fluid feels from them; F_ij = dW/dr / r):
-        f_j = sum_i m_i m_j (max(p_i / rho_i^2, wall_floor) + p_j / rho_j^2) F_ij (x_i - x_j)
-    Over a body's particles it is the load that conserves momentum with the fluid; the body is
-    loaded by its surface pressure instead (the paper's method), so the two compare a load
-    with what the fluid gave (boundary rows list fluid only)."""
+def wall_reaction(start, stop, nf, x, v, rho, p, m, h, kernel, wall_floor, with_pressure, wall_mirror, alpha, eta, c0,
+                  wall_normal, nbr, n_nbr, out):
+    """The force that the fluid's wall pairs of fluid_rates put on boundary particles start..stop-1
+    (the reaction of what the fluid feels from them; F_ij = dW/dr / r; boundary rows list fluid only):
+        f_j = sum_i m_i m_j ([max(p_i / rho_i^2, wall_floor) + p_j / rho_j^2] + Pi*_ij) F_ij (x_i - x_j)
+    with_pressure: the pressure pairs (the bracket). Over a body's particles they are the load that
+    conserves momentum with the fluid; the body is loaded by its surface pressure instead (the
+    paper's method), so the two compare a load with what the fluid gave.
+    wall_mirror: the mirrored wall dissipation Pi*_ij, with the fluid particle's n_i of that
+    evaluation (fluid_rates' wall_normal). A body adds this part to its surface-pressure load, so
+    that the fluid and the body exchange its momentum."""
     r2max = 4.0 * h * h
     inv_h = 1.0 / h
+    visc = alpha * c0 * h
     for j in prange(start, stop):
         fx = 0.0
         fz = 0.0
@@ -415,39 +420,14 @@ def wall_reaction(start, stop, nf, x, rho, p, m, h, kernel, wall_floor, nbr, n_n
             r2 = dx * dx + dz * dz
             if r2 >= r2max:
                 continue
-            cf = m[i] * (max(p[i] / (rho[i] * rho[i]), wall_floor) + pr_j) * kernel_gradient_factor(np.sqrt(r2), inv_h,
-                                                                                                 kernel)
+            coef = 0.0
+            if with_pressure:
+                coef += max(p[i] / (rho[i] * rho[i]), wall_floor) + pr_j
+            if wall_mirror:
+                coef += _mirror_dissipation(v[i, 0] - v[j, 0], v[i, 1] - v[j, 1], wall_normal[i, 0], wall_normal[i, 1],
+                                            dx, dz, r2, rho[i], rho[j], h, visc, eta, c0)
+            cf = m[i] * coef * kernel_gradient_factor(np.sqrt(r2), inv_h, kernel)
             fx += cf * dx
             fz += cf * dz
-        out[j - start, 0] = m[j] * fx
-        out[j - start, 1] = m[j] * fz
-
-
-@njit(parallel=True, cache=True)
-def wall_dissipation_reaction(start, stop, nf, x, v, rho, m, h, kernel, alpha, eta, c0, wall_normal, nbr, n_nbr, out):
-    """The force that the mirrored wall dissipation of fluid_rates (wall_mirror) puts on boundary
-    particles start..stop-1, minus what the fluid feels from them:
-        f_j = sum_i m_i m_j Pi*_ij F_ij (x_i - x_j)
-    with the fluid particle's n_i of that evaluation (boundary rows list fluid only). A body adds
-    it to its surface-pressure load, so that the fluid and the body exchange this momentum."""
-    r2max = 4.0 * h * h
-    inv_h = 1.0 / h
-    visc = alpha * c0 * h
-    for j in prange(start, stop):
-        fx = 0.0
-        fz = 0.0
-        for k in range(n_nbr[j]):
-            i = nbr[j, k]
-            dx = x[i, 0] - x[j, 0]
-            dz = x[i, 1] - x[j, 1]
-            r2 = dx * dx + dz * dz
-            if r2 >= r2max:
-                continue
-            pi = _mirror_dissipation(v[i, 0] - v[j, 0], v[i, 1] - v[j, 1], wall_normal[i, 0], wall_normal[i, 1], dx, dz,
-                                     r2, rho[i], rho[j], h, visc, eta, c0)
-            if pi != 0.0:
-                cf = m[i] * pi * kernel_gradient_factor(np.sqrt(r2), inv_h, kernel)
-                fx += cf * dx
-                fz += cf * dz
         out[j - start, 0] = m[j] * fx
         out[j - start, 1] = m[j] * fz

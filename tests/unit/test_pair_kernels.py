@@ -233,7 +233,8 @@ def test_wall_reaction_is_what_the_fluid_gives_and_the_pressure_times_the_length
     fk.fluid_rates(nf, everything, v_all, rho_all, p, m_all, H, kernel, 0.1, 0.0, C0, 0.0, 0.0, *lists.args, 0.0,
                    fk.NO_GRADIENT, wall_floor, False, fk.NO_WALL_NORMAL, acc, drho, *fk.rates_scratch(nf, n))
     reaction = np.zeros((len(wall), 2))
-    fk.wall_reaction(nf, n, nf, everything, rho_all, p, m_all, H, kernel, wall_floor, *lists.args, reaction)
+    fk.wall_reaction(nf, n, nf, everything, v_all, rho_all, p, m_all, H, kernel, wall_floor, True, False, 0.1, 0.0, C0,
+                     fk.NO_WALL_NORMAL, *lists.args, reaction)
     given = (m[:, None] * acc).sum(0)
     assert np.allclose(reaction.sum(0), -given, rtol=0.0, atol=1e-9 * np.abs(reaction).sum())
 
@@ -250,7 +251,8 @@ def test_wall_reaction_is_what_the_fluid_gives_and_the_pressure_times_the_length
         rho_all, p = np.full(n, RHO0), np.full(n, pressure)
         m_all = np.full(n, RHO0 * DX**2)
         reaction = np.zeros((len(wall), 2))
-        fk.wall_reaction(nf, n, nf, everything, rho_all, p, m_all, h, kernel, wall_floor, *lists.args, reaction)
+        fk.wall_reaction(nf, n, nf, everything, np.zeros((n, 2)), rho_all, p, m_all, h, kernel, wall_floor, True, False,
+                         0.1, 0.0, C0, fk.NO_WALL_NORMAL, *lists.args, reaction)
         middle = np.abs(wall[:, 0] - 20 * DX) < 5 * DX  # 10 columns, 15 dx from the block's edges
         assert abs(-reaction[middle, 1].sum() / (pressure * 10 * DX) - 1.0) < tolerance, h_over_dx
         assert abs(reaction[middle, 0].sum()) < 1e-9 * pressure * DX
@@ -262,7 +264,7 @@ def test_mirrored_wall_damps_the_approach_as_the_mirror_image_fluid_does(eta):
     does not push) moving at (0.7, -0.3) m/s onto a flat wall gets, from its wall pairs, the
     acceleration that fluid in the wall's place moving at the mirror velocity (0.7, +0.3) m/s would
     give it; the slide alone (0.7, 0) m/s is not resisted; without wall_mirror nothing acts. The
-    wall's reaction (wall_dissipation_reaction) is minus what the fluid got, to round-off."""
+    wall's reaction (wall_reaction, its dissipation part) is minus what the fluid got, to round-off."""
     kernel = KERNELS["wendland_c2"]
     x = lattice(nx=16, nz=6)
     nf = len(x)
@@ -279,8 +281,8 @@ def test_mirrored_wall_damps_the_approach_as_the_mirror_image_fluid_does(eta):
         fk.fluid_rates(fluid_count, everything, v, rho, p, m, H, kernel, 0.1, eta, C0, 0.0, 0.0, *lists.args, 0.0,
                        fk.NO_GRADIENT, 0.0, mirror, normal, acc, drho, *fk.rates_scratch(fluid_count, n))
         reaction = np.zeros((n - fluid_count, 2))
-        fk.wall_dissipation_reaction(fluid_count, n, fluid_count, everything, v, rho, m, H, kernel, 0.1, eta, C0, normal,
-                                     *lists.args, reaction)
+        fk.wall_reaction(fluid_count, n, fluid_count, everything, v, rho, p, m, H, kernel, 0.0, False, True, 0.1, eta, C0,
+                         normal, *lists.args, reaction)
         return acc[:nf], reaction
 
     assert np.all(wall_rates((0.7, -0.3), False)[0] == 0.0)
