@@ -69,9 +69,7 @@ class LoadRecorder:
         _, _, acc = body.kinematics(body.surf_mid, c.q[k], c.qdot[k], c.qddot[k])
         p0, r, _ = system.pressure_terms(pos, floor)
         p = p0 - (acc * r).sum(1)
-        # plus the walls' share of the dissipation, as the run's own load (numerics.wall_dissipation)
-        dissipation = system.wall_dissipation_load(body.start, body.stop, c.q[k, :2])[:2]
-        return -(normal * (p * body.surf_length)[:, None]).sum(0) + dissipation
+        return -(normal * (p * body.surf_length)[:, None]).sum(0)
 
     def standoff(self, t_entry: float, level: float, deadrise_deg: float) -> None:
         """Kernel sum and nearest-fluid distance over mid-wetted surface points, every 4 ms."""
@@ -106,7 +104,9 @@ class LoadRecorder:
         fk.wall_reaction(self.body.start, self.body.stop, system.nf, system.x, system.v, system.rho, system.p, system.m,
                          sim.scene.h, self.kernel, system.wall_floor, True, system.wall_mirror, system.alpha,
                          system.riemann_eta, sim.scene.c0, system.wall_normal, *system.neighbours.args, self.reaction)
-        half, shepard = (self.surface_force(f) for f in self.floors)
+        # the surface loads plus the walls' share of the dissipation, as the run's own load
+        dissipation = system.wall_dissipation_load(self.body.start, self.body.stop, sim.bodies.q[self.index, :2])[:2]
+        half, shepard = (self.surface_force(f) + dissipation for f in self.floors)
         used = sim.bodies.force[self.index]
         # columns: t, then x and z of: as run, half-space, Shepard, reaction
         self.rows.append((sim.t, used[0], used[1], *half, *shepard, *self.reaction.sum(0)))

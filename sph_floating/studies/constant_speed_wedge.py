@@ -44,27 +44,31 @@ def constant_speed_case(dx: float, sets: list[str] = (), t_end: float = 0.07, c0
     return validate_case(apply_overrides(data, parse_overrides(list(sets))))
 
 
-def constant_speed_entry(dx: float, sets: list[str] = (), t_end: float = 0.07, c0: float | str = "auto",
-                         tank_scale: float = 3.0) -> dict:
-    """Run it; C by the force fit and by the impulse fit, the force's noise (RMS of F minus its 2 ms
-    moving average over the window, over mean F), c0 and wall time."""
-    case = constant_speed_case(dx, sets, t_end, c0, tank_scale)
-    gap = 0.5 * dx
-    with tempfile.TemporaryDirectory() as tmp:
-        summary = execute(case, Path(tmp) / "run", quiet=True, progress=False)
-        with h5py.File(Path(tmp) / "run" / "run.h5") as f:
-            t = f["bodies/wedge/time"][:] - gap / SPEED
-            fz = f["bodies/wedge/force"][:, 1]
+def entry_coefficients(time: np.ndarray, force_z: np.ndarray, dx: float) -> dict:
+    """C by the force fit and by the impulse fit over the window, and the force's noise (RMS of F
+    minus its 2 ms moving average over the window, over mean F), from the body's recorded time and
+    vertical force; contact is at time dx / (2 SPEED) (the keel starts dx / 2 above the water)."""
+    t = time - 0.5 * dx / SPEED
     half_width = 0.5 * math.pi * SPEED * t / math.tan(math.radians(DEADRISE))
     window = half_width >= 10 * dx
     scale = 1000.0 * SPEED**3
-    coef = float(np.sum(fz[window] * t[window]) / np.sum(t[window] ** 2) / scale)
-    impulse = np.concatenate([[0.0], np.cumsum(0.5 * (fz[1:] + fz[:-1]) * np.diff(t))])
+    coef = float(np.sum(force_z[window] * t[window]) / np.sum(t[window] ** 2) / scale)
+    impulse = np.concatenate([[0.0], np.cumsum(0.5 * (force_z[1:] + force_z[:-1]) * np.diff(t))])
     model = 0.5 * t[window] ** 2
     coef_impulse = float(np.sum(impulse[window] * model) / np.sum(model**2) / scale)
-    tf, ff = moving_average(t, fz, 0.002)
+    tf, ff = moving_average(t, force_z, 0.002)
     sel = (tf >= t[window][0]) & (tf <= t[window][-1])
-    noise = float(np.sqrt(np.mean((np.interp(tf[sel], t, fz) - ff[sel]) ** 2)) / np.mean(ff[sel]))
+    noise = float(np.sqrt(np.mean((np.interp(tf[sel], t, force_z) - ff[sel]) ** 2)) / np.mean(ff[sel]))
     return {"C": coef, "error": coef / ZHAO_FALTINSEN_30DEG - 1, "C_impulse": coef_impulse,
-            "error_impulse": coef_impulse / ZHAO_FALTINSEN_30DEG - 1, "noise": noise,
-            "wall_s": summary["wall_time_s"], "c0": summary["sound_speed"]}
+            "error_impulse": coef_impulse / ZHAO_FALTINSEN_30DEG - 1, "noise": noise}
+
+
+def constant_speed_entry(dx: float, sets: list[str] = (), t_end: float = 0.07, c0: float | str = "auto",
+                         tank_scale: float = 3.0) -> dict:
+    """Run it: entry_coefficients, c0 and wall time."""
+    case = constant_speed_case(dx, sets, t_end, c0, tank_scale)
+    with tempfile.TemporaryDirectory() as tmp:
+        summary = execute(case, Path(tmp) / "run", quiet=True, progress=False)
+        with h5py.File(Path(tmp) / "run" / "run.h5") as f:
+            time, force_z = f["bodies/wedge/time"][:], f["bodies/wedge/force"][:, 1]
+    return {**entry_coefficients(time, force_z, dx), "wall_s": summary["wall_time_s"], "c0": summary["sound_speed"]}

@@ -14,6 +14,7 @@ import numpy as np
 from sph_floating.case.loading import validate_case
 from sph_floating.run import execute
 from sph_floating.studies import regression
+from sph_floating.studies.constant_speed_wedge import SPEED, constant_speed_case, entry_coefficients
 from sph_floating.studies.free_fall_wedge import symmetric_drop
 from sph_floating.validation.references import (
     von_karman_force_coefficient,
@@ -91,22 +92,12 @@ def test_constant_speed_wedge_force_between_von_karman_and_wagner(tmp_path):
     Measured 12.54 on the default (wendland_hydrostatic, walls damping the normal approach since
     2026-12-22; 13.17 before, 11.54 with body_tension allowed), 12.62
     on doring_delta, 13.89 on doring: the smallest margin to von Karman's is 22 %."""
-    dx, V, gap = 0.005, 1.0, 0.0025
-    height = 0.2 * math.tan(math.radians(30))
-    c = case(tank={"length": 1.0, "height": 0.8},
-             fluid={"gravity": 0.0, "sound_speed": 30.0, "blocks": [{"x": [0.0, 1.0], "z": [0.0, 0.6]}]},
-             bodies={"wedge": {"shape": {"kind": "wedge", "deadrise_deg": 30.0, "breadth": 0.4}, "mass": 10.0,
-                               "position": [0.5, 0.6 + gap + 2 * height / 3], "motion": "prescribed",
-                               "prescribed": {"velocity": [0.0, -V]}}},
-             numerics={"dx": dx}, time={"t_end": 0.045, "output_every": 0.015})
+    c = constant_speed_case(0.005, t_end=0.045, c0=30.0, tank_scale=1.0)
     execute(c, tmp_path / "run", quiet=True, progress=False)
     s = body_series(tmp_path / "run", "wedge")
-    t = s["time"] - gap / V
-    half_width = 0.5 * math.pi * V * t / math.tan(math.radians(30))
-    window = half_width >= 10 * dx
-    coef = np.sum(s["force"][window, 1] * t[window]) / np.sum(t[window] ** 2) / (1000.0 * V**3)
+    coef = entry_coefficients(s["time"], s["force"][:, 1], 0.005)["C"]
     assert von_karman_force_coefficient(30) < coef < wagner_force_coefficient(30)
-    assert np.allclose(s["velocity"], [0.0, -V]) and np.all(s["acceleration"] == 0.0)
+    assert np.allclose(s["velocity"], [0.0, -SPEED]) and np.all(s["acceleration"] == 0.0)
 
 
 def test_body_free_run_is_unchanged_to_round_off():
