@@ -155,6 +155,27 @@ def tank_walls(case: Case, dx: float, n: int) -> np.ndarray:
     return np.concatenate([left, bottom, right])
 
 
+# the weakly-compressible model holds where the water at rest is compressed by a few per cent at most
+MAX_HYDROSTATIC_COMPRESSION = 0.1
+
+
+def check_sound_speed(case: Case, c0: float, speed: float) -> None:
+    """Refuse a c0 for which the water cannot be weakly compressible: slower than the scene's
+    expected flow (Mach > 1), or so soft that the Tait law at rest, rho/rho0 = (1 + 7 g H / c0^2)^(1/7),
+    compresses the deepest water by more than MAX_HYDROSTATIC_COMPRESSION."""
+    g = case.fluid.gravity
+    depth = max(b.z[1] - b.z[0] for b in case.fluid.blocks)
+    # c0 at which (1 + 7 g H / c0^2)^(1/7) = 1 + MAX_HYDROSTATIC_COMPRESSION
+    c_soft = math.sqrt(7.0 * g * depth / ((1.0 + MAX_HYDROSTATIC_COMPRESSION) ** 7 - 1.0))
+    floor = max(speed, c_soft)
+    if not c0 >= floor:
+        why = (f"the expected flow speed, {speed:.3g} m/s (Mach > 1)" if speed >= c_soft else
+               f"{c_soft:.3g} m/s, below which the water at rest is compressed by more than "
+               f"{MAX_HYDROSTATIC_COMPRESSION:.0%} at its depth of {depth:g} m")
+        raise CaseError(f"fluid.sound_speed: {c0:g} m/s is below {why}; allowed: at least {floor:.3g} m/s, "
+                        f"or 'auto' ({10.0 * speed:.3g} m/s, Mach 0.1)")
+
+
 def build_scene(case: Case) -> Scene:
     num, fl = case.numerics, case.fluid
     dx = num.dx
@@ -164,6 +185,7 @@ def build_scene(case: Case) -> Scene:
     speed = estimate_speed(case)
     c0 = 10.0 * speed if fl.sound_speed == "auto" else float(fl.sound_speed)
     b = rho0 * c0 * c0 / 7.0
+    check_sound_speed(case, c0, speed)
     warnings: list[str] = []
     if c0 < 10.0 * speed:
         warnings.append(f"fluid.sound_speed: c0 = {c0:g} m/s is below 10 x the conservative estimate of the "

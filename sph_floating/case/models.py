@@ -55,7 +55,8 @@ class Fluid(Model):
         description="Numerical sound speed c0 [m/s], or 'auto': 10 x the largest expected flow "
         "speed of the scene (Mach < 0.1): a collapsing column's front, the free fall over the depth, "
         "the paddle, each body's entry speed V and, for a body entering from above, the speed of "
-        "its jet (Wagner's 2 dc/dt + V, dc/dt = pi V / (2 tan deadrise), at most 10 V).",
+        "its jet (Wagner's 2 dc/dt + V, dc/dt = pi V / (2 tan deadrise), at most 10 V). A number must be at "
+        "least that expected speed and high enough that the water at rest is compressed by 10 % at most.",
     )
     gravity: float = Field(9.81, ge=0.0, le=100.0, description="Gravitational acceleration [m/s^2], along -z.")
     blocks: list[FluidBlock] = Field(min_length=1, max_length=100, description="Rectangles of water at rest at t = start.")

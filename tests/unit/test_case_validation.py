@@ -49,6 +49,9 @@ time: {t_end: 0.1, output_every: 0.05}
     (BASE, ["numerics.dx=0.1"], "particles across the water depth"),
     (BASE, ["fluid.sound_speed=fast"], "fluid.sound_speed"),
     (BASE, ["time.t_end=nan"], "time.t_end"),
+    # a c0 so small that the Tait law's stiffness underflows, and one that would squeeze the water at rest
+    (BASE, ["fluid.sound_speed=5e-324"], "fluid.sound_speed: 4.94066e-324 m/s is below"),
+    (BASE, ["fluid.sound_speed=2"], "compressed by more than 10%"),
     (BASE, ["numerics.dx=1e-6"], "more than the limit"),
     # a body's boundary layers count too: 3 x 2000 m of outline / 1 mm is 6e6 particles
     (BASE + "bodies: {b: {shape: {kind: box, width: 1000.0, height: 0.05}, density: 500.0, position: [0.5, 0.3]}}\n",
