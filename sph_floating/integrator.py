@@ -1,7 +1,8 @@
 """Third-order strong-stability-preserving Runge-Kutta (Shu & Osher 1988) and time-step control.
 
 Works on any system with `state` and `rates` (lists of arrays, rates[k] = d state[k] / dt,
-filled by `evaluate(t)`) and a `fresh` flag that says the rates belong to the current state.
+filled by `evaluate(t, within_step)`, within_step true for the stages after a step's first) and a
+`fresh` flag that says the rates belong to the current state.
 """
 
 from __future__ import annotations
@@ -28,9 +29,9 @@ class SSPRK3:
         for keep, y in zip(self.saved, sys.state):
             keep[...] = y
         self._stage(0.0, 1.0, dt)          # u1 = u_n + dt L(u_n)
-        sys.evaluate(t + dt)
+        sys.evaluate(t + dt, within_step=True)
         self._stage(0.75, 0.25, dt)        # u2 = 3/4 u_n + 1/4 (u1 + dt L(u1))
-        sys.evaluate(t + 0.5 * dt)
+        sys.evaluate(t + 0.5 * dt, within_step=True)
         self._stage(1.0 / 3.0, 2.0 / 3.0, dt)  # u_n+1 = 1/3 u_n + 2/3 (u2 + dt L(u2))
         sys.fresh = False
         return dt

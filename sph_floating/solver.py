@@ -45,6 +45,9 @@ class FluidSystem:
         # walls damp the fluid's normal approach as a mirrored fluid neighbour would (kernels.fluid.fluid_rates)
         self.wall_mirror = num.wall_dissipation == "mirrored"
         self.wall_normal = np.zeros((nf, 2)) if self.wall_mirror else fk.NO_WALL_NORMAL
+        # the dissipation acts on what each side's linear velocity field leaves of the approach
+        self.reconstruct = num.dissipation_reconstruction == "linear"
+        self.grad_v = np.zeros((nf, 4)) if self.reconstruct else fk.NO_VELOCITY_GRADIENT
         self.wall_rest_mass = s.m[nf:].copy()  # the build's rho0 dx^2; with constant volume m[nf:] follows rho
         # body surface pressure: Shepard's denominator, or floored at a fully wetted wall's sum
         # of W (half the plane at number density 1 / dx^2), so empty support counts as p = 0
@@ -67,7 +70,11 @@ class FluidSystem:
         self.fresh = False  # rates belong to the current state
         self.n_evaluations = 0
 
-    def evaluate(self, t: float) -> None:
+    def evaluate(self, t: float, within_step: bool = False) -> None:
+        """The rates at the current state. within_step: an RK stage inside a step, which keeps what
+        is refreshed once per step, at the step's input state (the velocity gradient of the
+        dissipation's reconstruction: it only shapes the dissipation, and a pass per stage costs
+        as much as the pair loop)."""
         s, nf = self.scene, self.nf
         for comp in self.components:
             comp.place(t, self)
@@ -86,9 +93,12 @@ class FluidSystem:
         if self.renormalise:
             fk.renormalised_density_gradient(nf, self.x, self.rho, self.m, s.h, self.kernel, *self.neighbours.args,
                                              self.grad_rho, self.scratch[1])
+        if self.reconstruct and not within_step:
+            fk.velocity_gradient(nf, self.x, self.v, self.rho, self.m, s.h, self.kernel, *self.neighbours.args,
+                                 self.grad_v)
         fk.fluid_rates(nf, self.x, self.v, self.rho, self.p, self.m, s.h, self.kernel, self.alpha, self.riemann_eta, s.c0,
                        *self.gravity, *self.neighbours.args, self.delta, self.grad_rho, self.wall_floor, self.wall_mirror,
-                       self.wall_normal, self.acc, self.drho, *self.scratch)
+                       self.wall_normal, self.reconstruct, self.grad_v, self.acc, self.drho, *self.scratch)
         for comp in self.components:
             comp.after_fluid(t, self)
         self.fresh = True

@@ -110,6 +110,14 @@ class Numerics(Model):
         "beta = min(3 dU, c0) for a pair closing at speed dU: no alpha, and small for slow approaches "
         "(viscosity_alpha is then not used). Default: from the scheme.",
     )
+    dissipation_reconstruction: Literal["none", "linear"] = Field(
+        None, description="What approach of a fluid pair the dissipation acts on. 'none': the particles' own, "
+        "v_ij . x_ij (Monaghan). 'linear': what is left of it once each particle's velocity is carried to the "
+        "pair's midpoint along its renormalised velocity gradient, van Leer limited (Christensen 1990, Frontiere, "
+        "Raskin & Owen 2017): never more than 'none', zero on a smooth (linear) flow such as a gravity wave, in "
+        "full on particle noise and where the two sides' gradients disagree. Costs one more pass over the "
+        "neighbours per evaluation. Default: from the scheme.",
+    )
     viscosity_alpha: float = Field(
         None, ge=0.0, le=1.0,
         description="Monaghan artificial viscosity alpha (fluid-fluid pairs; with dissipation: "

@@ -90,6 +90,7 @@ def rates_scratch(nf, n_particles):
 
 
 NO_GRADIENT = np.zeros((1, 2))  # fluid_rates' grad when delta = 0
+NO_VELOCITY_GRADIENT = np.zeros((1, 4))  # fluid_rates' grad_v without reconstruction
 NO_WALL_NORMAL = np.zeros((1, 2))  # fluid_rates' wall_normal without wall_mirror
 
 
@@ -120,7 +121,7 @@ def _sum_chunks(partial, nf, n_columns):
 
 @njit(parallel=True, cache=True)
 def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_nbr, delta, grad, wall_floor,
-                wall_mirror, wall_normal, acc, drho, p_over_rho2, partial):
+                wall_mirror, wall_normal, reconstruct, grad_v, acc, drho, p_over_rho2, partial):
     """Weakly-compressible Euler equations, symmetric SPH form, F_ij = dW/dr / r (grad_i W_ij = F_ij x_ij):
         dv_i/dt   = g - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) F_ij x_ij
         drho_i/dt = sum_j m_j v_ij . x_ij F_ij  [+ delta h c0 sum_j psi_ij . x_ij F_ij V_j]
@@ -140,6 +141,16 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
     n_i = -sum_w F_iw x_iw / |.|, the direction away from the walls in i's support, is kept in
     wall_normal (nf x 2; zero without wall neighbours) for the walls' reaction
     (wall_reaction); wall_normal is not touched without wall_mirror.
+    reconstruct: a fluid pair's dissipation acts on the approach that the particles' linear
+    velocity fields do not explain (grad_v, velocity_gradient; Christensen 1990, Frontiere, Raskin
+    & Owen 2017): each side's velocity is carried to the pair's midpoint, v_i - G_i x_ij / 2 and
+    v_j + G_j x_ij / 2, with q_i = x_ij . G_i x_ij and the van Leer limiter phi = 4 q_i q_j / (q_i + q_j)^2
+    (0 where the two disagree in sign), so the pair closes at
+        w_ij = v_ij . x_ij - phi (q_i + q_j) / 2,
+    and Pi_ij takes min(v_ij . x_ij, 0) <= max(min(v_ij . x_ij, 0), min(w_ij, 0)) <= 0 in place of
+    min(v_ij . x_ij, 0): no more than without it, never on a receding pair (it stays dissipative), and
+    zero on a linear velocity field (a smooth flow: gravity waves), while particle noise, whose
+    gradient is not its jump, is damped in full.
     delta-SPH (delta > 0): psi_ij = 2 (rho_j - rho_i) x_ji / r^2 - (G_i + G_j), zero on a density
     field that is linear with gradient G: G = rho0 g / c0^2 everywhere ('hydrostatic': Molteni &
     Colagrossi 2009 without the hydrostatic part, Fourtakas et al. 2019) or the renormalised
@@ -217,11 +228,18 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
                         dr += d * m_j / rho[j]
                     continue
                 # dissipation on approaching pairs only: min(v_ij . x_ij, 0)
+                closing = min(vdotr, 0.0)
+                if reconstruct:
+                    q_i = grad_v[i, 0] * dx * dx + (grad_v[i, 1] + grad_v[i, 2]) * dx * dz + grad_v[i, 3] * dz * dz
+                    q_j = grad_v[j, 0] * dx * dx + (grad_v[j, 1] + grad_v[j, 2]) * dx * dz + grad_v[j, 3] * dz * dz
+                    qs = q_i + q_j
+                    phi = max(4.0 * q_i * q_j, 0.0) / (qs * qs) if qs != 0.0 else 0.0
+                    closing = max(closing, min(vdotr - 0.5 * phi * qs, 0.0))
                 if riemann:
-                    du = max(-vdotr, 0.0) / max(r, 1e-12 * h)
+                    du = -closing / max(r, 1e-12 * h)
                     coef = pr_i + p_over_rho2[j] + 0.5 * (rho_i + rho[j]) * min(eta * du, c0) * du / (rho_i * rho[j])
                 else:
-                    coef = pr_i + p_over_rho2[j] - visc * min(vdotr, 0.0) / ((r2 + eps2) * 0.5 * (rho_i + rho[j]))
+                    coef = pr_i + p_over_rho2[j] - visc * closing / ((r2 + eps2) * 0.5 * (rho_i + rho[j]))
                 cf = coef * f
                 ax -= m_j * cf * dx
                 az -= m_j * cf * dz
@@ -310,6 +328,58 @@ def renormalised_density_gradient(nf, x, rho, m, h, kernel, nbr, n_nbr, grad, pa
         else:
             grad[i, 0] = 0.0
             grad[i, 1] = 0.0
+
+
+@njit(parallel=True, cache=True)
+def velocity_gradient(nf, x, v, rho, m, h, kernel, nbr, n_nbr, grad_v):
+    """Renormalised velocity gradient over the fluid (Randles & Libersky 1996), as the density's:
+        G_i = S_i A_i^-1,  S_i = sum_j (v_j - v_i) (x) grad_i W_ij V_j,  A_i = sum_j (x_j - x_i) (x) grad_i W_ij V_j,
+    exact for a linear velocity field also where the support is truncated. Walls are left out (a
+    free-slip wall's velocity is not the fluid's there). grad_v[i] = (du/dx, du/dz, dw/dx, dw/dz);
+    zero where det A <= 0.01 (renormalised_density_gradient). Each particle sums its whole row and
+    writes only its own gradient: on 2 threads that is faster than each pair once with the partner's
+    seven sums scattered (1.0 against 1.4 ms on the regular waves' 13 800 particles)."""
+    r2max = 4.0 * h * h
+    inv_h = 1.0 / h
+    for i in prange(nf):
+        px, pz, ui, wi = x[i, 0], x[i, 1], v[i, 0], v[i, 1]
+        axx = 0.0
+        axz = 0.0
+        azz = 0.0
+        sux = 0.0
+        suz = 0.0
+        swx = 0.0
+        swz = 0.0
+        for k in range(n_nbr[i]):
+            j = nbr[i, k]
+            if j >= nf:
+                break  # the walls end the row (ascending indices, boundary after fluid)
+            dx = px - x[j, 0]
+            dz = pz - x[j, 1]
+            r2 = dx * dx + dz * dz
+            if r2 >= r2max or j == i:
+                continue
+            fv = kernel_gradient_factor(np.sqrt(r2), inv_h, kernel) * m[j] / rho[j]
+            du = (v[j, 0] - ui) * fv
+            dw = (v[j, 1] - wi) * fv
+            axx -= dx * dx * fv
+            axz -= dx * dz * fv
+            azz -= dz * dz * fv
+            sux += du * dx
+            suz += du * dz
+            swx += dw * dx
+            swz += dw * dz
+        det = axx * azz - axz * axz
+        if det > 0.01:
+            grad_v[i, 0] = (azz * sux - axz * suz) / det
+            grad_v[i, 1] = (-axz * sux + axx * suz) / det
+            grad_v[i, 2] = (azz * swx - axz * swz) / det
+            grad_v[i, 3] = (-axz * swx + axx * swz) / det
+        else:
+            grad_v[i, 0] = 0.0
+            grad_v[i, 1] = 0.0
+            grad_v[i, 2] = 0.0
+            grad_v[i, 3] = 0.0
 
 
 @njit(parallel=True, cache=True)

@@ -178,7 +178,7 @@ def test_renormalised_diffusion_leaves_a_linear_density_alone_and_smooths_noise(
         acc, drho, grad = np.zeros((n, 2)), np.zeros(n), np.zeros((n, 2))
         fk.renormalised_density_gradient(n, x, rho, m, h, 0, *lists.args, grad, fk.rates_scratch(n, n)[1])
         fk.fluid_rates(n, x, v, rho, p, m, h, 0, 0.0, 0.0, c0, 0.0, -9.81, *lists.args, delta, grad, 0.0, False,
-                       fk.NO_WALL_NORMAL, acc, drho,
+                       fk.NO_WALL_NORMAL, False, fk.NO_VELOCITY_GRADIENT, acc, drho,
                        *fk.rates_scratch(n, n))
         return drho
 
@@ -193,12 +193,13 @@ def test_renormalised_diffusion_leaves_a_linear_density_alone_and_smooths_noise(
     hydrostatic[:, 1] = -1000.0 * 9.81 / c0**2
     acc, drho_h = np.zeros((n, 2)), np.zeros(n)
     fk.fluid_rates(n, x, v, 1000.0 * (1 + 9.81 * (0.12 - x[:, 1]) / c0**2), p, m, h, 0, 0.0, 0.0, c0, 0.0, -9.81,
-                   *lists.args, delta, hydrostatic, 0.0, False, fk.NO_WALL_NORMAL, acc, drho_h, *fk.rates_scratch(n, n))
+                   *lists.args, delta, hydrostatic, 0.0, False, fk.NO_WALL_NORMAL, False, fk.NO_VELOCITY_GRADIENT, acc,
+                   drho_h, *fk.rates_scratch(n, n))
     assert np.abs(drho_h).max() < 1e-9
     # ...but not other linear densities, which the renormalised form leaves alone
     tilted = 1000.0 + 30.0 * x[:, 0]
     fk.fluid_rates(n, x, v, tilted, p, m, h, 0, 0.0, 0.0, c0, 0.0, -9.81, *lists.args, delta, hydrostatic, 0.0, False,
-                   fk.NO_WALL_NORMAL, acc, drho_h,
+                   fk.NO_WALL_NORMAL, False, fk.NO_VELOCITY_GRADIENT, acc, drho_h,
                    *fk.rates_scratch(n, n))
     assert np.abs(drho_h).max() > 1e-3
     assert np.abs(rates(tilted)).max() < 1e-9 * delta * h * c0 * 1000.0 / h**2

@@ -32,9 +32,10 @@ def lists_over(*point_sets):
     return lists
 
 
-def rates(x, v, rho, m, kernel, gravity=GRAVITY, alpha=0.1, delta=None, eta=0.0):
+def rates(x, v, rho, m, kernel, gravity=GRAVITY, alpha=0.1, delta=None, eta=0.0, reconstruct=False):
     """fluid_rates without (delta None) or with delta-SPH on the renormalised density gradient,
-    Monaghan's viscosity alpha or (eta > 0) the Riemann dissipation; every particle is fluid (no
+    Monaghan's viscosity alpha or (eta > 0) the Riemann dissipation, on the particles' approach or
+    (reconstruct) on what their velocity gradients leave of it; every particle is fluid (no
     walls). Returns (acc, drho)."""
     n = len(x)
     lists = lists_over(x)
@@ -45,9 +46,12 @@ def rates(x, v, rho, m, kernel, gravity=GRAVITY, alpha=0.1, delta=None, eta=0.0)
     if delta is not None:
         grad = np.zeros((n, 2))
         fk.renormalised_density_gradient(n, x, rho, m, H, kernel, *lists.args, grad, fk.rates_scratch(n, n)[1])
+    grad_v = fk.NO_VELOCITY_GRADIENT
+    if reconstruct:
+        grad_v = np.zeros((n, 4))
+        fk.velocity_gradient(n, x, v, rho, m, H, kernel, *lists.args, grad_v)
     fk.fluid_rates(n, x, v, rho, p, m, H, kernel, alpha, eta, C0, *gravity, *lists.args, delta or 0.0, grad, 0.0, False,
-                   fk.NO_WALL_NORMAL, acc, drho,
-                   *fk.rates_scratch(n, n))
+                   fk.NO_WALL_NORMAL, reconstruct, grad_v, acc, drho, *fk.rates_scratch(n, n))
     return acc, drho
 
 
@@ -98,6 +102,44 @@ def test_riemann_dissipation_is_the_limited_solver_pressure_on_closing_pairs_onl
     assert np.all(acc[:, 1] == 0.0)
     acc, _ = rates(x, -v, rho, m, kernel, gravity=(0.0, 0.0), eta=3.0)
     assert np.all(acc == 0.0)
+
+
+@pytest.mark.parametrize("name", list(KERNELS))
+def test_the_velocity_gradient_is_exact_for_a_linear_field_up_to_the_edges(name):
+    """The renormalised gradient of v = v0 + G x is G at every particle, at the lattice's edges and
+    corners too (truncated support), and on a jittered lattice with uneven masses."""
+    x, _, rho, m = disordered_fluid()
+    g = np.array([[0.7, -1.3], [2.1, -0.7]])
+    v = np.array([0.2, -0.1]) + x @ g.T
+    grad_v = np.zeros((len(x), 4))
+    fk.velocity_gradient(len(x), x, v, rho, m, H, KERNELS[name], *lists_over(x).args, grad_v)
+    assert np.abs(grad_v - g.ravel()).max() < 1e-9
+
+
+@pytest.mark.parametrize("eta", [0.0, 3.0], ids=["monaghan", "riemann"])
+@pytest.mark.parametrize("name", list(KERNELS))
+def test_reconstructed_dissipation_spares_a_linear_flow_and_damps_noise_no_more_than_without(name, eta):
+    """With the velocity reconstructed to the pairs' midpoints the dissipation (a) is zero on a
+    linear velocity field, a smooth flow, to round-off: the rates are those without dissipation;
+    (b) on noise added to it, dissipates energy (sum m_i v_i . a_i of the dissipation is negative)
+    and no more than the dissipation on the particles' own approach."""
+    x, _, rho, m = disordered_fluid()
+    g = np.array([[0.0, 3.0], [-3.0, 0.0]]) + np.array([[1.5, 0.5], [0.5, -1.5]])  # rotation + strain
+    smooth = x @ g.T
+    kernel = KERNELS[name]
+    inviscid, _ = rates(x, smooth, rho, m, kernel, gravity=(0.0, 0.0), alpha=0.0, eta=0.0)
+    acc, _ = rates(x, smooth, rho, m, kernel, gravity=(0.0, 0.0), eta=eta, reconstruct=True)
+    assert np.abs(acc - inviscid).max() < 1e-9 * np.abs(inviscid).max()
+    full, _ = rates(x, smooth, rho, m, kernel, gravity=(0.0, 0.0), eta=eta)
+    assert np.abs(full - inviscid).max() > 1e-6 * np.abs(inviscid).max()  # the plain dissipation acts here
+
+    noisy = smooth + np.random.default_rng(5).normal(0.0, 0.05, smooth.shape)
+    inviscid, _ = rates(x, noisy, rho, m, kernel, gravity=(0.0, 0.0), alpha=0.0, eta=0.0)
+    power = []
+    for reconstruct in (True, False):
+        acc, _ = rates(x, noisy, rho, m, kernel, gravity=(0.0, 0.0), eta=eta, reconstruct=reconstruct)
+        power.append(float((m[:, None] * noisy * (acc - inviscid)).sum()))
+    assert power[1] < power[0] < 0.0
 
 
 @pytest.mark.parametrize("delta", [None, 0.1], ids=["plain", "delta"])
@@ -231,7 +273,8 @@ def test_wall_reaction_is_what_the_fluid_gives_and_the_pressure_times_the_length
     v_all = np.concatenate([v, np.zeros_like(wall)])
     acc, drho = np.zeros((nf, 2)), np.zeros(nf)
     fk.fluid_rates(nf, everything, v_all, rho_all, p, m_all, H, kernel, 0.1, 0.0, C0, 0.0, 0.0, *lists.args, 0.0,
-                   fk.NO_GRADIENT, wall_floor, False, fk.NO_WALL_NORMAL, acc, drho, *fk.rates_scratch(nf, n))
+                   fk.NO_GRADIENT, wall_floor, False, fk.NO_WALL_NORMAL, False, fk.NO_VELOCITY_GRADIENT, acc, drho,
+                   *fk.rates_scratch(nf, n))
     reaction = np.zeros((len(wall), 2))
     fk.wall_reaction(nf, n, nf, everything, v_all, rho_all, p, m_all, H, kernel, wall_floor, True, False, 0.1, 0.0, C0,
                      fk.NO_WALL_NORMAL, *lists.args, reaction)
@@ -279,7 +322,8 @@ def test_mirrored_wall_damps_the_approach_as_the_mirror_image_fluid_does(eta):
         normal = np.zeros((fluid_count, 2))
         lists = lists_over(everything[:fluid_count], everything[fluid_count:])
         fk.fluid_rates(fluid_count, everything, v, rho, p, m, H, kernel, 0.1, eta, C0, 0.0, 0.0, *lists.args, 0.0,
-                       fk.NO_GRADIENT, 0.0, mirror, normal, acc, drho, *fk.rates_scratch(fluid_count, n))
+                       fk.NO_GRADIENT, 0.0, mirror, normal, False, fk.NO_VELOCITY_GRADIENT, acc, drho,
+                       *fk.rates_scratch(fluid_count, n))
         reaction = np.zeros((n - fluid_count, 2))
         fk.wall_reaction(fluid_count, n, fluid_count, everything, v, rho, p, m, H, kernel, 0.0, False, True, 0.1, eta, C0,
                          normal, *lists.args, reaction)

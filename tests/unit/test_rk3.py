@@ -19,7 +19,7 @@ class Oscillator:
         self.rates = [self.u, self.a]
         self.fresh = False
 
-    def evaluate(self, t):
+    def evaluate(self, t, within_step=False):
         self.a[:] = -self.y
         self.fresh = True
 

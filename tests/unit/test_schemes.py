@@ -15,8 +15,8 @@ from sph_floating.report import scheme_line
 
 from ..conftest import small_tank
 
-FIELDS = ("kernel", "h_over_dx", "cfl", "force_cfl", "dissipation", "viscosity_alpha", "density_diffusion", "tension",
-          "body_pressure", "body_tension", "wall_tension", "wall_volume", "wall_dissipation")
+FIELDS = ("kernel", "h_over_dx", "cfl", "force_cfl", "dissipation", "dissipation_reconstruction", "viscosity_alpha",
+          "density_diffusion", "tension", "body_pressure", "body_tension", "wall_tension", "wall_volume", "wall_dissipation")
 
 
 @pytest.mark.parametrize("name", list(SCHEMES))
