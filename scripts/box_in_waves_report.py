@@ -18,7 +18,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from sph_floating.case.loading import load_case
+from sph_floating.case.loading import load_run_case
 from sph_floating.components.waves import wave_target
 from sph_floating.validation.waves import harmonic
 
@@ -27,7 +27,7 @@ WAVE_WINDOWS = ((6.0, 8.5), (7.8, 9.8))
 
 
 def report(run_dir: Path, body: str, gauge: str) -> dict:
-    case = load_case(run_dir / "case.resolved.yaml")
+    case = load_run_case(run_dir)[0]
     depth = max(b.z[1] for b in case.fluid.blocks)
     target = wave_target(case.wavemaker, depth, case.fluid.gravity)
     with h5py.File(run_dir / "run.h5", "r") as f:

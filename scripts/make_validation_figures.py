@@ -29,7 +29,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from sph_floating.case.loading import load_case
+from sph_floating.case.loading import load_run_case
 from sph_floating.case.models import BoxShape
 from sph_floating.components.waves import paddle_motion, wave_target
 from sph_floating.validation.references import MARTIN_MOYCE_N2_2, surge_front
@@ -105,7 +105,7 @@ def roll(ax, case, f, name) -> None:
 
 def draw(run_dir: Path):
     """The figure of one run and the case's name."""
-    case = load_case(run_dir / "case.resolved.yaml", [])
+    case = load_run_case(run_dir)[0]
     metric = case.reference.metric if case.reference else None
     bodies = list(case.bodies or {})
     fig, ax = plt.subplots(figsize=SIZE, dpi=DPI)

@@ -18,11 +18,11 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from sph_floating.case.loading import load_case
+from sph_floating.case.loading import load_run_case
 
 
 def report(run_dir: Path) -> dict:
-    case = load_case(run_dir / "case.resolved.yaml")
+    case = load_run_case(run_dir)[0]
     g, rho0 = case.fluid.gravity, case.fluid.density
     depth = max(b.z[1] for b in case.fluid.blocks)
     h = case.numerics.h_over_dx * case.numerics.dx

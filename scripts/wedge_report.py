@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sph_floating.case.loading import load_case
+from sph_floating.case.loading import load_run_case
 from sph_floating.components.body import mass_properties
 from sph_floating.validation.references import moving_average
 
@@ -42,7 +42,7 @@ def keel_height(case, name: str, data: dict[str, np.ndarray]) -> np.ndarray:
 
 
 def report(run_dir: Path, filter_width: float = 0.004, noise_end: float = 0.39) -> dict:
-    case = load_case(run_dir / "case.resolved.yaml")
+    case = load_run_case(run_dir)[0]
     name = next(iter(case.bodies))
     d = read_body_csv(run_dir / "bodies" / f"{name}.csv")
     t = d["time"]

@@ -155,7 +155,14 @@ def _dispatch(args) -> int:
         args.case, args.out = args.resume / "case.resolved.yaml", args.resume
     elif args.command == "run" and args.case is None:
         raise UsageError("run: give a case file, or --resume RUN_DIR")
-    case = load_case(args.case, args.set)
+    if args.command == "run" and args.resume is not None:
+        from .case.loading import load_run_case
+
+        case, notes = load_run_case(args.resume, args.set)
+        for note in notes:
+            print(f"note: {note}", file=sys.stderr)
+    else:
+        case = load_case(args.case, args.set)
     if args.command == "validate":
         from .report import validate_report
 

@@ -120,6 +120,26 @@ def load_case(path: str | Path, overrides: list[str] | None = None) -> Case:
     return validate_case(data)
 
 
+def load_run_case(run_dir: str | Path, overrides: list[str] | None = None) -> tuple[Case, list[str]]:
+    """A run directory's case.resolved.yaml, which records every numerics value of its run. A field
+    it lacks was written before the field existed: it takes the behaviour of that time
+    (schemes.BEFORE_THE_FIELD), not today's preset. Returns the case and a note per such field."""
+    from .schemes import BEFORE_THE_FIELD
+
+    path = Path(run_dir) / "case.resolved.yaml"
+    data = load_case_data(path)
+    numerics = data.get("numerics")
+    notes = []
+    if isinstance(numerics, dict):
+        for field, value in BEFORE_THE_FIELD.items():
+            if field not in numerics:
+                numerics[field] = value
+                notes.append(f"{path}: no numerics.{field} (written before it existed): read as '{value}', "
+                             "what that run ran with")
+    data = apply_overrides(data, parse_overrides(overrides))
+    return validate_case(data), notes
+
+
 def case_to_yaml(case: Case) -> str:
     return yaml.safe_dump(case.model_dump(mode="json", exclude_none=True), sort_keys=False)
 

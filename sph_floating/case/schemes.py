@@ -80,3 +80,16 @@ SCHEMES: dict[str, dict] = {
 }
 
 DEFAULT_SCHEME = "wendland_hydrostatic"
+
+# What the code did before each of these numerics fields existed. A run directory written then
+# has no such field in its case.resolved.yaml; read back (a resume, a report) it must mean what that
+# run ran with, not today's preset (case.loading.load_run_case).
+BEFORE_THE_FIELD = {
+    "body_pressure": "shepard",           # 2026-12-18
+    "wall_tension": "clipped",            # 2026-12-18
+    "wall_volume": "from_mass",           # 2026-12-19
+    "body_tension": "allowed",            # 2026-12-21
+    "dissipation": "artificial_viscosity",  # 2026-12-21
+    "wall_dissipation": "none",           # 2026-12-22
+    "dissipation_reconstruction": "none",  # 2026-12-22
+}

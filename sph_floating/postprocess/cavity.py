@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..case.loading import load_case
+from ..case.loading import load_run_case
 from ..case.models import PiercedBoxShape
 from ..components.body import mass_properties
 from ..geometry import rotation
@@ -21,7 +21,7 @@ def water_inside(run_dir: Path) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """{pierced box: (snapshot times, fluid mass per unit width [kg/m] inside its cavity)};
     empty for a run without pierced boxes."""
     run_dir = Path(run_dir)
-    case = load_case(run_dir / "case.resolved.yaml")
+    case = load_run_case(run_dir)[0]
     boxes = {n: b for n, b in (case.bodies or {}).items() if isinstance(b.shape, PiercedBoxShape)}
     if not boxes:
         return {}

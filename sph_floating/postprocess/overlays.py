@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..case.loading import load_case
+from ..case.loading import load_run_case
 from ..case.models import BoxShape, Case
 from ..components.body import mass_properties
 from ..components.waves import paddle_motion, wave_target
@@ -87,7 +87,7 @@ def run_case(run: Run) -> Case | None:
     if not path.is_file():
         return None
     try:
-        return load_case(path)
+        return load_run_case(run.path)[0]
     except CaseError as exc:
         print(f"warning: {path}: no reference overlays, the case does not load ({exc})", file=sys.stderr)
         return None

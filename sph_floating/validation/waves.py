@@ -109,11 +109,11 @@ def run_wave_report(run_dir, window: tuple[float, float], reflection: tuple[floa
 
     import h5py
 
-    from ..case.loading import load_case
+    from ..case.loading import load_run_case
     from ..components.waves import paddle_motion, wave_target
 
     run_dir = Path(run_dir)
-    case = load_case(run_dir / "case.resolved.yaml")
+    case = load_run_case(run_dir)[0]
     depth = max(b.z[1] for b in case.fluid.blocks)
     target = wave_target(case.wavemaker, depth, case.fluid.gravity)
     with h5py.File(run_dir / "run.h5", "r") as f:

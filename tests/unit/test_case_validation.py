@@ -83,3 +83,24 @@ def test_schema_is_json(capsys):
     assert main(["schema"]) == 0
     schema = json.loads(capsys.readouterr().out)
     assert "numerics" in schema["properties"]
+
+
+def test_a_run_directory_written_before_a_numerics_field_reads_back_as_it_ran(tmp_path):
+    """case.resolved.yaml records every numerics value; one written before a field existed lacks it,
+    and a resume or a report must read the behaviour of that time, not today's preset."""
+    import yaml
+
+    from sph_floating.case.loading import case_to_yaml, load_run_case, validate_case
+    from sph_floating.case.schemes import BEFORE_THE_FIELD, DEFAULT_SCHEME, SCHEMES
+
+    resolved = yaml.safe_load(case_to_yaml(validate_case(yaml.safe_load(BASE))))
+    (tmp_path / "case.resolved.yaml").write_text(yaml.safe_dump(resolved))
+    case, notes = load_run_case(tmp_path)
+    assert notes == [] and case.numerics.wall_dissipation == SCHEMES[DEFAULT_SCHEME]["wall_dissipation"]
+
+    assert SCHEMES[DEFAULT_SCHEME]["wall_dissipation"] != BEFORE_THE_FIELD["wall_dissipation"]
+    del resolved["numerics"]["wall_dissipation"]
+    (tmp_path / "case.resolved.yaml").write_text(yaml.safe_dump(resolved))
+    case, notes = load_run_case(tmp_path, ["time.t_end=0.2"])
+    assert case.numerics.wall_dissipation == BEFORE_THE_FIELD["wall_dissipation"] and case.time.t_end == 0.2
+    assert len(notes) == 1 and "numerics.wall_dissipation" in notes[0]

@@ -122,3 +122,12 @@ def test_automatic_sound_speed_uses_the_speed_of_the_body_s_lowest_point_at_the_
     # heeled by 80 deg, the lowest point is a deck corner or the keel, whichever is lower
     heeled = validate_case({**data, "bodies": {"w": {**data["bodies"]["w"], "angle_deg": 80.0}}})
     assert body_keel(heeled.bodies["w"]).z < keel
+
+
+def test_what_came_before_each_field_is_one_of_its_values():
+    """schemes.BEFORE_THE_FIELD names preset fields only, each with a value the field accepts."""
+    from sph_floating.case.schemes import BEFORE_THE_FIELD
+
+    assert set(BEFORE_THE_FIELD) <= set(FIELDS)
+    for field, value in BEFORE_THE_FIELD.items():
+        Numerics(dx=0.01, **{field: value})
