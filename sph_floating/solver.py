@@ -61,6 +61,7 @@ class FluidSystem:
             self.grad_rho = np.zeros((nf, 2))
             self.grad_rho[:, 1] = -s.rho0 * s.gravity / (s.c0 * s.c0)
             self.renormalise = num.density_diffusion.form == "renormalised"
+            self.rho_column = self.rho.reshape(-1, 1)  # the density as the one field of renormalised_gradient
         self.components = list(components or [])
         self.state = [self.x[:nf], self.v[:nf], self.rho[:nf]]
         self.rates = [self.v[:nf], self.acc, self.drho]
@@ -91,11 +92,11 @@ class FluidSystem:
             fk.boundary_density_and_mass(self.p[nf:], s.rho0, s.b, self.wall_floor, self.wall_constant_volume,
                                          self.wall_rest_mass, self.rho[nf:], self.m[nf:])
         if self.renormalise:
-            fk.renormalised_density_gradient(nf, self.x, self.rho, self.m, s.h, self.kernel, *self.neighbours.args,
-                                             self.grad_rho, self.scratch[1])
+            fk.renormalised_gradient(nf, self.x, self.rho_column, self.rho, self.m, s.h, self.kernel, *self.neighbours.args,
+                                     self.grad_rho, self.scratch[1])
         if self.reconstruct and not within_step:
-            fk.velocity_gradient(nf, self.x, self.v, self.rho, self.m, s.h, self.kernel, *self.neighbours.args,
-                                 self.grad_v)
+            fk.renormalised_gradient(nf, self.x, self.v, self.rho, self.m, s.h, self.kernel, *self.neighbours.args,
+                                     self.grad_v, self.scratch[1])
         fk.fluid_rates(nf, self.x, self.v, self.rho, self.p, self.m, s.h, self.kernel, self.alpha, self.riemann_eta, s.c0,
                        *self.gravity, *self.neighbours.args, self.delta, self.grad_rho, self.wall_floor, self.wall_mirror,
                        self.wall_normal, self.reconstruct, self.grad_v, self.acc, self.drho, *self.scratch)

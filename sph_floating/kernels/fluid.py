@@ -84,9 +84,10 @@ def _pressure_over_density2(p, rho, out):
 
 
 def rates_scratch(nf, n_particles):
-    """The scratch arrays of the pair loops: p / rho^2 per particle, and one (nf, 5) partial-sum
-    block per thread (the chunks of fluid_rates, 3 columns, and renormalised_density_gradient, 5)."""
-    return np.zeros(n_particles), np.zeros((numba.get_num_threads(), nf, 5))
+    """The scratch arrays of the pair loops: p / rho^2 per particle, and one (nf, 7) partial-sum
+    block per thread (the chunks of fluid_rates, 3 columns, and renormalised_gradient, 5 for the
+    density, 7 for the velocity)."""
+    return np.zeros(n_particles), np.zeros((numba.get_num_threads(), nf, 7))
 
 
 NO_GRADIENT = np.zeros((1, 2))  # fluid_rates' grad when delta = 0
@@ -142,7 +143,7 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
     wall_normal (nf x 2; zero without wall neighbours) for the walls' reaction
     (wall_reaction); wall_normal is not touched without wall_mirror.
     reconstruct: a fluid pair's dissipation acts on the approach that the particles' linear
-    velocity fields do not explain (grad_v, velocity_gradient; Christensen 1990, Frontiere, Raskin
+    velocity fields do not explain (grad_v, renormalised_gradient of the velocity; Christensen 1990, Frontiere, Raskin
     & Owen 2017): each side's velocity is carried to the pair's midpoint, v_i - G_i x_ij / 2 and
     v_j + G_j x_ij / 2, with q_i = x_ij . G_i x_ij and the van Leer limiter phi = 4 q_i q_j / (q_i + q_j)^2
     (0 where the two disagree in sign), so the pair closes at
@@ -154,7 +155,7 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
     delta-SPH (delta > 0): psi_ij = 2 (rho_j - rho_i) x_ji / r^2 - (G_i + G_j), zero on a density
     field that is linear with gradient G: G = rho0 g / c0^2 everywhere ('hydrostatic': Molteni &
     Colagrossi 2009 without the hydrostatic part, Fourtakas et al. 2019) or the renormalised
-    gradient ('renormalised': Antuono et al. 2010; renormalised_density_gradient). Wall particles
+    gradient ('renormalised': Antuono et al. 2010; renormalised_gradient). Wall particles
     take part with the density of their extrapolated pressure and G_j = G_i: diffusion between
     fluid particles only would pull the fluid's density at a wall toward the interior's, lowering
     the pressure a body feels (the free-fall wedge then lost 25 % too little speed, docs/schemes.md).
@@ -265,29 +266,37 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
 
 
 @njit(parallel=True, cache=True)
-def renormalised_density_gradient(nf, x, rho, m, h, kernel, nbr, n_nbr, grad, partial):
-    """Renormalised density gradient over the fluid (Randles & Libersky 1996):
-        <grad rho>_i = L_i sum_j (rho_j - rho_i) grad_i W_ij V_j,
+def renormalised_gradient(nf, x, field, rho, m, h, kernel, nbr, n_nbr, grad, partial):
+    """Renormalised gradient of one or two fields over the fluid (Randles & Libersky 1996):
+        <grad f>_i = L_i sum_j (f_j - f_i) grad_i W_ij V_j,
         L_i = [sum_j (x_j - x_i) (x) grad_i W_ij V_j]^-1,
-    exact for a linear density field even where the kernel support is truncated (free surface).
-    Where the matrix is near singular (isolated particles) the gradient is set to zero.
+    exact for a linear field also where the kernel support is truncated (free surface). Walls are
+    left out (the density of their extrapolated pressure, the velocity of a free-slip wall, are not
+    the fluid's). field: (n, c), c = 1 (the density: grad is (nf, 2)) or 2 (the velocity: grad is
+    (nf, 4), (du/dx, du/dz, dw/dx, dw/dz)). Where det L^-1 <= 0.01 (isolated particles) the
+    gradient is set to zero.
     Each fluid pair once, as in fluid_rates: with grad_i W_ij = F x_ij, the pair gives
-    i: -x_ij (x) x_ij F V_j and (rho_j - rho_i) F x_ij V_j; j the same with V_i.
-    partial: (n_chunks, nf, >= 5) scratch (rates_scratch), columns A_xx, A_xz, A_zz, s_x, s_z."""
+    i: -x_ij (x) x_ij F V_j and (f_j - f_i) F x_ij V_j; j the same with V_i.
+    partial: (n_chunks, nf, >= 3 + 2 c) scratch (rates_scratch), columns A_xx, A_xz, A_zz, then
+    s_x, s_z per field."""
     n_chunks = partial.shape[0]
+    n_fields = field.shape[1]
+    n_columns = 3 + 2 * n_fields
     r2max = 4.0 * h * h
     inv_h = 1.0 / h
     for c in prange(n_chunks):
         own = partial[c]
-        own[:, :5] = 0.0
+        own[:, :n_columns] = 0.0
         for i in range(c * nf // n_chunks, (c + 1) * nf // n_chunks):
-            px, pz, rho_i = x[i, 0], x[i, 1], rho[i]
-            v_i = m[i] / rho_i
+            px, pz = x[i, 0], x[i, 1]
+            v_i = m[i] / rho[i]
             axx = 0.0
             axz = 0.0
             azz = 0.0
-            sx = 0.0
-            sz = 0.0
+            s0x = 0.0
+            s0z = 0.0
+            s1x = 0.0
+            s1z = 0.0
             for k in range(n_nbr[i]):
                 j = nbr[i, k]
                 if j <= i or j >= nf:
@@ -300,86 +309,45 @@ def renormalised_density_gradient(nf, x, rho, m, h, kernel, nbr, n_nbr, grad, pa
                 f = kernel_gradient_factor(np.sqrt(r2), inv_h, kernel)
                 v_j = m[j] / rho[j]
                 gxx, gxz, gzz = dx * dx * f, dx * dz * f, dz * dz * f
-                d = (rho[j] - rho_i) * f
                 axx -= gxx * v_j
                 axz -= gxz * v_j
                 azz -= gzz * v_j
-                sx += d * dx * v_j
-                sz += d * dz * v_j
                 own[j, 0] -= gxx * v_i
                 own[j, 1] -= gxz * v_i
                 own[j, 2] -= gzz * v_i
+                d = (field[j, 0] - field[i, 0]) * f
+                s0x += d * dx * v_j
+                s0z += d * dz * v_j
                 own[j, 3] += d * dx * v_i
                 own[j, 4] += d * dz * v_i
+                if n_fields == 2:
+                    d = (field[j, 1] - field[i, 1]) * f
+                    s1x += d * dx * v_j
+                    s1z += d * dz * v_j
+                    own[j, 5] += d * dx * v_i
+                    own[j, 6] += d * dz * v_i
             own[i, 0] += axx
             own[i, 1] += axz
             own[i, 2] += azz
-            own[i, 3] += sx
-            own[i, 4] += sz
-    _sum_chunks(partial, nf, 5)
+            own[i, 3] += s0x
+            own[i, 4] += s0z
+            if n_fields == 2:
+                own[i, 5] += s1x
+                own[i, 6] += s1z
+    _sum_chunks(partial, nf, n_columns)
     for i in prange(nf):
-        axx, axz, azz, sx, sz = partial[0, i, 0], partial[0, i, 1], partial[0, i, 2], partial[0, i, 3], partial[0, i, 4]
+        axx, axz, azz = partial[0, i, 0], partial[0, i, 1], partial[0, i, 2]
         det = axx * azz - axz * axz
         # det = 1 in full support, 0.33 at a flat free surface, 0.09 at a lattice corner, ~0.003 for
         # three particles in a clump: below 0.01 the inverse is mostly noise
-        if det > 0.01:
-            grad[i, 0] = (azz * sx - axz * sz) / det
-            grad[i, 1] = (-axz * sx + axx * sz) / det
-        else:
-            grad[i, 0] = 0.0
-            grad[i, 1] = 0.0
-
-
-@njit(parallel=True, cache=True)
-def velocity_gradient(nf, x, v, rho, m, h, kernel, nbr, n_nbr, grad_v):
-    """Renormalised velocity gradient over the fluid (Randles & Libersky 1996), as the density's:
-        G_i = S_i A_i^-1,  S_i = sum_j (v_j - v_i) (x) grad_i W_ij V_j,  A_i = sum_j (x_j - x_i) (x) grad_i W_ij V_j,
-    exact for a linear velocity field also where the support is truncated. Walls are left out (a
-    free-slip wall's velocity is not the fluid's there). grad_v[i] = (du/dx, du/dz, dw/dx, dw/dz);
-    zero where det A <= 0.01 (renormalised_density_gradient). Each particle sums its whole row and
-    writes only its own gradient: on 2 threads that is faster than each pair once with the partner's
-    seven sums scattered (1.0 against 1.4 ms on the regular waves' 13 800 particles)."""
-    r2max = 4.0 * h * h
-    inv_h = 1.0 / h
-    for i in prange(nf):
-        px, pz, ui, wi = x[i, 0], x[i, 1], v[i, 0], v[i, 1]
-        axx = 0.0
-        axz = 0.0
-        azz = 0.0
-        sux = 0.0
-        suz = 0.0
-        swx = 0.0
-        swz = 0.0
-        for k in range(n_nbr[i]):
-            j = nbr[i, k]
-            if j >= nf:
-                break  # the walls end the row (ascending indices, boundary after fluid)
-            dx = px - x[j, 0]
-            dz = pz - x[j, 1]
-            r2 = dx * dx + dz * dz
-            if r2 >= r2max or j == i:
-                continue
-            fv = kernel_gradient_factor(np.sqrt(r2), inv_h, kernel) * m[j] / rho[j]
-            du = (v[j, 0] - ui) * fv
-            dw = (v[j, 1] - wi) * fv
-            axx -= dx * dx * fv
-            axz -= dx * dz * fv
-            azz -= dz * dz * fv
-            sux += du * dx
-            suz += du * dz
-            swx += dw * dx
-            swz += dw * dz
-        det = axx * azz - axz * axz
-        if det > 0.01:
-            grad_v[i, 0] = (azz * sux - axz * suz) / det
-            grad_v[i, 1] = (-axz * sux + axx * suz) / det
-            grad_v[i, 2] = (azz * swx - axz * swz) / det
-            grad_v[i, 3] = (-axz * swx + axx * swz) / det
-        else:
-            grad_v[i, 0] = 0.0
-            grad_v[i, 1] = 0.0
-            grad_v[i, 2] = 0.0
-            grad_v[i, 3] = 0.0
+        for a in range(n_fields):
+            if det > 0.01:
+                sx, sz = partial[0, i, 3 + 2 * a], partial[0, i, 4 + 2 * a]
+                grad[i, 2 * a] = (azz * sx - axz * sz) / det
+                grad[i, 2 * a + 1] = (-axz * sx + axx * sz) / det
+            else:
+                grad[i, 2 * a] = 0.0
+                grad[i, 2 * a + 1] = 0.0
 
 
 @njit(parallel=True, cache=True)

@@ -159,7 +159,8 @@ def test_renormalised_density_gradient_is_exact_for_a_linear_field_up_to_the_fre
     rho = 1000.0 + 30.0 * x[:, 0] - 80.0 * x[:, 1]
     m = np.full(len(x), 1000.0 * 0.01**2)
     grad = np.zeros((len(x), 2))
-    fk.renormalised_density_gradient(len(x), x, rho, m, h, 0, *lists.args, grad, fk.rates_scratch(len(x), len(x))[1])
+    fk.renormalised_gradient(len(x), x, rho.reshape(-1, 1), rho, m, h, 0, *lists.args, grad,
+                             fk.rates_scratch(len(x), len(x))[1])
     # the renormalisation matrix makes the gradient exact for a linear field, corners included
     assert np.allclose(grad, [30.0, -80.0], rtol=1e-9, atol=1e-9)
 
@@ -176,7 +177,7 @@ def test_renormalised_diffusion_leaves_a_linear_density_alone_and_smooths_noise(
 
     def rates(rho):
         acc, drho, grad = np.zeros((n, 2)), np.zeros(n), np.zeros((n, 2))
-        fk.renormalised_density_gradient(n, x, rho, m, h, 0, *lists.args, grad, fk.rates_scratch(n, n)[1])
+        fk.renormalised_gradient(n, x, rho.reshape(-1, 1), rho, m, h, 0, *lists.args, grad, fk.rates_scratch(n, n)[1])
         fk.fluid_rates(n, x, v, rho, p, m, h, 0, 0.0, 0.0, c0, 0.0, -9.81, *lists.args, delta, grad, 0.0, False,
                        fk.NO_WALL_NORMAL, False, fk.NO_VELOCITY_GRADIENT, acc, drho,
                        *fk.rates_scratch(n, n))

@@ -45,11 +45,11 @@ def rates(x, v, rho, m, kernel, gravity=GRAVITY, alpha=0.1, delta=None, eta=0.0,
     grad = fk.NO_GRADIENT
     if delta is not None:
         grad = np.zeros((n, 2))
-        fk.renormalised_density_gradient(n, x, rho, m, H, kernel, *lists.args, grad, fk.rates_scratch(n, n)[1])
+        fk.renormalised_gradient(n, x, rho.reshape(-1, 1), rho, m, H, kernel, *lists.args, grad, fk.rates_scratch(n, n)[1])
     grad_v = fk.NO_VELOCITY_GRADIENT
     if reconstruct:
         grad_v = np.zeros((n, 4))
-        fk.velocity_gradient(n, x, v, rho, m, H, kernel, *lists.args, grad_v)
+        fk.renormalised_gradient(n, x, v, rho, m, H, kernel, *lists.args, grad_v, fk.rates_scratch(n, n)[1])
     fk.fluid_rates(n, x, v, rho, p, m, H, kernel, alpha, eta, C0, *gravity, *lists.args, delta or 0.0, grad, 0.0, False,
                    fk.NO_WALL_NORMAL, reconstruct, grad_v, acc, drho, *fk.rates_scratch(n, n))
     return acc, drho
@@ -112,7 +112,8 @@ def test_the_velocity_gradient_is_exact_for_a_linear_field_up_to_the_edges(name)
     g = np.array([[0.7, -1.3], [2.1, -0.7]])
     v = np.array([0.2, -0.1]) + x @ g.T
     grad_v = np.zeros((len(x), 4))
-    fk.velocity_gradient(len(x), x, v, rho, m, H, KERNELS[name], *lists_over(x).args, grad_v)
+    fk.renormalised_gradient(len(x), x, v, rho, m, H, KERNELS[name], *lists_over(x).args, grad_v,
+                             fk.rates_scratch(len(x), len(x))[1])
     assert np.abs(grad_v - g.ravel()).max() < 1e-9
 
 
