@@ -8,12 +8,14 @@ crossings of a single gauge (by up to 3 % here).
 
     python scripts/standing_wave.py [--dx 0.02 0.01] [--h-over-dx 2.0] [--sound-speed 12]
         [--alpha 0.005] [--delta 0.1] [--diffusion-form renormalised] [--kernel wendland_c2]
-        [--out runs/standing]
+        [--set numerics.FIELD=VALUE ...] [--out runs/standing]
 
 The tank (L = 1.373 m, h = 0.3 m) gives kh = 1.37, the regular-wave case's. Default numerics: the
 preset wendland_delta's (Wendland C2, h = 2 dx, alpha = 0.005, renormalised delta-SPH 0.1; the
 regular-wave case's until 2026-12-18) with the case's c0 = 12 m/s; the default scheme
-wendland_hydrostatic is `--h-over-dx 1.5 --alpha 0.02 --diffusion-form hydrostatic`.
+wendland_hydrostatic is `--h-over-dx 1.5 --alpha 0.02 --diffusion-form hydrostatic`. Numerics fields
+the options do not name take the default scheme's values; `--set` changes any of them (e.g.
+`--set numerics.dissipation_reconstruction=linear`).
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ import h5py
 import numpy as np
 
 from sph_floating.build import build_scene
-from sph_floating.case.loading import validate_case
+from sph_floating.case.loading import apply_overrides, parse_overrides, validate_case
 from sph_floating.run import execute
 
 LENGTH, DEPTH, AMPLITUDE, G = 1.373, 0.3, 0.01, 9.81
@@ -58,19 +60,21 @@ def fitted_period(t: np.ndarray, q: np.ndarray, guess: float) -> tuple[float, fl
 
 def standing_wave_period(dx: float, h_over_dx: float, out: str, sound_speed: float = 12.0,
                          diffusion_form: str = "renormalised", alpha: float = 0.005,
-                         delta: float | None = 0.1, kernel: str = "wendland_c2") -> tuple[float, float, float, float]:
+                         delta: float | None = 0.1, kernel: str = "wendland_c2",
+                         sets: list[str] | None = None) -> tuple[float, float, float, float]:
     """(linear period, SPH period, decay of the mode's amplitude per period, largest |eta| at the
     antinode / a) of one run."""
     k = 2 * math.pi / LENGTH
     omega = math.sqrt(G * k * math.tanh(k * DEPTH))
     period = 2 * math.pi / omega
-    case = validate_case({
+    case = validate_case(apply_overrides({
         "name": "standing_wave", "tank": {"length": LENGTH, "height": 0.5},
         "fluid": {"sound_speed": sound_speed, "blocks": [{"x": [0.0, LENGTH], "z": [0.0, DEPTH]}]},
         "numerics": {"dx": dx, "h_over_dx": h_over_dx, "kernel": kernel, "viscosity_alpha": alpha,
-                     "density_diffusion": delta, "density_diffusion_form": diffusion_form},
+                     "density_diffusion": {"delta": delta, "form": diffusion_form} if delta else False},
         "gauges": {"every": 0.005, "probes": {"antinode": {"x": 0.5 * LENGTH}}},
-        "time": {"t_end": round(4 * period, 3), "output_every": 0.02}, "output": {"vtu": False}})
+        "time": {"t_end": round(4 * period, 3), "output_every": 0.02}, "output": {"vtu": False}},
+        parse_overrides(sets)))
     scene = build_scene(case)
     x = scene.x[: scene.n_fluid]
     # linear potential flow at the phase eta = 0, full speed (z from the bottom)
@@ -95,15 +99,19 @@ def main() -> None:
     ap.add_argument("--alpha", type=float, default=0.005, help="numerics.viscosity_alpha")
     ap.add_argument("--delta", type=float, default=0.1, help="numerics.density_diffusion (0: none)")
     ap.add_argument("--kernel", choices=["cubic_spline", "wendland_c2"], default="wendland_c2", help="numerics.kernel")
+    ap.add_argument("--set", action="append", default=[], metavar="PATH=VALUE", help="any case field, e.g. numerics.cfl=0.3")
     ap.add_argument("--out", default="runs/standing")
     args = ap.parse_args()
+    if args.set:
+        print("with " + " ".join(args.set))
     print("| kernel | dx [m] | h/dx | c0 [m/s] | alpha | delta-SPH | linear T [s] | SPH T [s] | error | decay per period "
           "| max abs(eta) / a |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     diffusion = f"{args.diffusion_form} {args.delta:g}" if args.delta else "none"
     for dx in args.dx:
         lin, sph, decay, peak = standing_wave_period(dx, args.h_over_dx, f"{args.out}-dx{dx:g}", args.sound_speed,
-                                              args.diffusion_form, args.alpha, args.delta or None, args.kernel)
+                                              args.diffusion_form, args.alpha, args.delta or None, args.kernel,
+                                              args.set)
         print(f"| {args.kernel} | {dx:g} | {args.h_over_dx:g} | {args.sound_speed:g} | {args.alpha:g} | {diffusion} | "
               f"{lin:.4f} | {sph:.4f} | {sph / lin - 1:+.2%} | {decay:.1%} | {peak:.3f} |")
 
