@@ -6,7 +6,10 @@ viscosity alpha = 0.1, g = 9.81) runs in both codes to --t-end. The table gives 
 of the time loop (setup and compilation excluded), steps, particle-steps/s, and the surge-front RMS
 error of each against Martin & Moyce (1952), n^2 = 2, and against Koshizuka & Oka (1996), the
 data issue 13 names, with the same front definition (sph_floating.validation.references.surge_front;
-a second table gives the errors with the 99.5th percentile of x as the front too). Then sphfloat on
+a second table gives the errors with the 99.5th percentile of x as the front too). sphfloat runs
+twice: with PySPH's walls (the artificial viscosity on fluid-wall pairs too, on the wall's
+velocity: numerics.wall_dissipation: wall_velocity), the like-for-like row, and with its own
+free-slip walls. Then sphfloat on
 the column DualSPHysics 5.4 was timed on (4 x 3 m tank, c0 = 88.6 m/s, delta-SPH, to 0.06 s) next to its quoted 26-31 s.
 
 PySPH goes in a virtual environment of its own (--peers-venv, default .venv-peers/), created on the
@@ -376,10 +379,16 @@ def main() -> None:
         install_s = ensure_pysph(args.peers_venv.resolve())
         rows.append(run_pysph(args.peers_venv.resolve(), work / "pysph", args.dx, C0, args.t_end, args.threads))
     if args.only != "pysph":
-        # the same physics as PySPH's WCSPH: the paper's scheme, no density diffusion
-        case = sphfloat_case("peers_dam_break", TANK, args.dx, C0, args.t_end,
-                             {"scheme": "doring", "viscosity_alpha": ALPHA})
-        rows.append(run_sphfloat(case, work / "sphfloat", args.threads))
+        # the same physics as PySPH's WCSPH: the paper's scheme, no density diffusion, and (first row)
+        # PySPH's walls, whose fluid-wall pairs take the artificial viscosity on the wall's velocity;
+        # then sphfloat's own free-slip walls
+        for label, walls in (("PySPH's walls", "wall_velocity"), ("free-slip walls", "none")):
+            case = sphfloat_case("peers_dam_break", TANK, args.dx, C0, args.t_end,
+                                 {"scheme": "doring", "viscosity_alpha": ALPHA, "wall_dissipation": walls})
+            row = run_sphfloat(case, work / f"sphfloat-{walls}", args.threads)
+            row["code"] = f"sphfloat ({label})"
+            row["scheme"] += f", wall_dissipation {walls}"
+            rows.append(row)
 
     a = COLUMN[0]
     out = [f"## Dam break, {COLUMN[0]:g} x {COLUMN[1]:g} m column in a {TANK[0]:g} x {TANK[1]:g} m tank, "
@@ -395,12 +404,12 @@ def main() -> None:
     for r in rows:
         extra = f", setup {r['setup_s']:.1f} s" if "setup_s" in r else ""
         out.append(f"- {r['code']}: {r['scheme']}; whole process {r['process_s']:.1f} s{extra}")
-    if len(rows) == 2:
-        pysph, sph = rows
-        t_common = min(pysph["t_reached"], sph["t_reached"])
-        w_pysph, w_sph = pysph["wall_at"](t_common), sph["wall_at"](t_common)
+    pysph = [r for r in rows if r["code"].startswith("PySPH")]
+    for sph in (r for r in rows if pysph and r["code"].startswith("sphfloat")):
+        t_common = min(pysph[0]["t_reached"], sph["t_reached"])
+        w_pysph, w_sph = pysph[0]["wall_at"](t_common), sph["wall_at"](t_common)
         estimated = " (sphfloat's wall time at that t estimated from its step count)" if t_common < sph["t_reached"] else ""
-        out += ["", f"**sphfloat / PySPH wall time to t = {t_common:.4f} s: {w_sph:.1f} s / {w_pysph:.1f} s = "
+        out += ["", f"**{sph['code']} / PySPH wall time to t = {t_common:.4f} s: {w_sph:.1f} s / {w_pysph:.1f} s = "
                 f"{w_sph / w_pysph:.2f}**{estimated}"]
     if args.only != "sphfloat" and install_s is not None:
         out.append(f"- PySPH installed this run (venv + `pip install {PYSPH_REQUIREMENT}`): {install_s:.0f} s")

@@ -102,7 +102,7 @@ class LoadRecorder:
         if self.drop is not None:
             self.standoff(self.drop.entry_time, self.level, self.drop.deadrise_deg)
         fk.wall_reaction(self.body.start, self.body.stop, system.nf, system.x, system.v, system.rho, system.p, system.m,
-                         sim.scene.h, self.kernel, system.wall_floor, True, system.wall_mirror, system.alpha,
+                         sim.scene.h, self.kernel, system.wall_floor, True, system.wall_damping, system.alpha,
                          system.riemann_eta, sim.scene.c0, system.wall_normal, *system.neighbours.args, self.reaction)
         # the surface loads plus the walls' share of the dissipation, as the run's own load
         dissipation = system.wall_dissipation_load(self.body.start, self.body.stop, sim.bodies.q[self.index, :2])[:2]

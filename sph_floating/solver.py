@@ -42,9 +42,10 @@ class FluidSystem:
         # walls that never pull: wall pressure floored at 0, p_i / rho_i^2 floored at 0 in wall pairs
         self.wall_floor = 0.0 if num.wall_tension == "clipped" else -np.inf
         self.wall_constant_volume = num.wall_volume == "constant"
-        # walls damp the fluid's normal approach as a mirrored fluid neighbour would (kernels.fluid.fluid_rates)
-        self.wall_mirror = num.wall_dissipation == "mirrored"
-        self.wall_normal = np.zeros((nf, 2)) if self.wall_mirror else fk.NO_WALL_NORMAL
+        # walls damp the fluid's normal approach as a mirrored fluid neighbour would, or its approach and
+        # slide as a fluid neighbour at the wall's velocity would (kernels.fluid.fluid_rates)
+        self.wall_damping = fk.WALL_DAMPING[num.wall_dissipation]
+        self.wall_normal = np.zeros((nf, 2)) if num.wall_dissipation == "mirrored" else fk.NO_WALL_NORMAL
         # the dissipation acts on what each side's linear velocity field leaves of the approach
         self.reconstruct = num.dissipation_reconstruction == "linear"
         self.grad_v = np.zeros((nf, 4)) if self.reconstruct else fk.NO_VELOCITY_GRADIENT
@@ -98,7 +99,7 @@ class FluidSystem:
             fk.renormalised_gradient(nf, self.x, self.v, self.rho, self.m, s.h, self.kernel, *self.neighbours.args,
                                      self.grad_v, self.scratch[1])
         fk.fluid_rates(nf, self.x, self.v, self.rho, self.p, self.m, s.h, self.kernel, self.alpha, self.riemann_eta, s.c0,
-                       *self.gravity, *self.neighbours.args, self.delta, self.grad_rho, self.wall_floor, self.wall_mirror,
+                       *self.gravity, *self.neighbours.args, self.delta, self.grad_rho, self.wall_floor, self.wall_damping,
                        self.wall_normal, self.reconstruct, self.grad_v, self.acc, self.drho, *self.scratch)
         for comp in self.components:
             comp.after_fluid(t, self)
@@ -130,13 +131,13 @@ class FluidSystem:
         return p0, r, wsum
 
     def wall_dissipation_load(self, start: int, stop: int, centre) -> np.ndarray:
-        """(Fx, Fz, M about centre) that the mirrored wall dissipation of the rates just evaluated
+        """(Fx, Fz, M about centre) that the walls' dissipation of the rates just evaluated
         puts on boundary particles start..stop-1 (a body's); zeros without it."""
-        if not self.wall_mirror:
+        if not self.wall_damping:
             return np.zeros(3)
         f = np.zeros((stop - start, 2))
         fk.wall_reaction(start, stop, self.nf, self.x, self.v, self.rho, self.p, self.m, self.scene.h, self.kernel,
-                         self.wall_floor, False, True, self.alpha, self.riemann_eta, self.scene.c0, self.wall_normal,
+                         self.wall_floor, False, self.wall_damping, self.alpha, self.riemann_eta, self.scene.c0, self.wall_normal,
                          *self.neighbours.args, f)
         r = self.x[start:stop] - np.asarray(centre)
         return np.array([*f.sum(0), (r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]).sum()])

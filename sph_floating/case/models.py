@@ -160,12 +160,14 @@ class Numerics(Model):
         "Hu & Adams 2012), so a wall's push balances a hydrostatic column (measured against the presets: "
         "docs/schemes.md, 'Wall volume'). Default: from the scheme.",
     )
-    wall_dissipation: Literal["mirrored", "none"] = Field(
+    wall_dissipation: Literal["mirrored", "none", "wall_velocity"] = Field(
         None, description="Whether walls take part in the dissipation (artificial viscosity or Riemann). "
         "'mirrored': a fluid-wall pair is damped as a fluid pair whose partner moves with the free-slip mirror "
         "of the fluid particle's velocity, so the wall resists the normal approach, not the slide along it, and "
         "does so also where the fluid's pressure is zero (a particle drifting onto a clipped wall meets no "
-        "pressure there: docs/schemes.md, 'Wall dissipation'). 'none': only fluid pairs are damped (Doring et "
+        "pressure there: docs/schemes.md, 'Wall dissipation'). 'wall_velocity': damped as a fluid pair whose "
+        "partner moves with the wall, the slide along it too (a numerical wall friction: the walls of Monaghan's "
+        "and PySPH's WCSPH, for comparisons with them). 'none': only fluid pairs are damped (Doring et "
         "al.). Default: from the scheme.",
     )
     wall_layers: int | None = Field(

@@ -92,14 +92,20 @@ def rates_scratch(nf, n_particles):
 
 NO_GRADIENT = np.zeros((1, 2))  # fluid_rates' grad when delta = 0
 NO_VELOCITY_GRADIENT = np.zeros((1, 4))  # fluid_rates' grad_v without reconstruction
-NO_WALL_NORMAL = np.zeros((1, 2))  # fluid_rates' wall_normal without wall_mirror
+NO_WALL_NORMAL = np.zeros((1, 2))  # fluid_rates' wall_normal unless wall_damping = 1
+# fluid_rates' and wall_reaction's wall_damping, from numerics.wall_dissipation
+WALL_DAMPING = {"none": 0, "mirrored": 1, "wall_velocity": 2}
 
 
 @njit(inline="always", cache=True)
-def _mirror_dissipation(vx, vz, nx, nz, dx, dz, r2, rho_i, rho_j, h, visc, eta, c0):
+def _wall_dissipation(vx, vz, nx, nz, dx, dz, r2, rho_i, rho_j, h, visc, eta, c0, mirrored):
     """Pi_ij of a fluid-wall pair (fluid i, wall j; v = v_i - v_j, n = n_i, (dx, dz) = x_ij) on the
-    free-slip mirror velocity: v_ij* . x_ij = 2 (v . n)(n . x_ij); 0 unless the pair closes."""
-    vg = 2.0 * (vx * nx + vz * nz) * (nx * dx + nz * dz)
+    free-slip mirror velocity, v_ij* . x_ij = 2 (v . n)(n . x_ij) (mirrored), or on the wall
+    particle's own velocity, v . x_ij; 0 unless the pair closes."""
+    if mirrored:
+        vg = 2.0 * (vx * nx + vz * nz) * (nx * dx + nz * dz)
+    else:
+        vg = vx * dx + vz * dz
     if vg >= 0.0:
         return 0.0
     rho_ij = 0.5 * (rho_i + rho_j)
@@ -122,11 +128,11 @@ def _sum_chunks(partial, nf, n_columns):
 
 @njit(parallel=True, cache=True)
 def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_nbr, delta, grad, wall_floor,
-                wall_mirror, wall_normal, reconstruct, grad_v, acc, drho, p_over_rho2, partial):
+                wall_damping, wall_normal, reconstruct, grad_v, acc, drho, p_over_rho2, partial):
     """Weakly-compressible Euler equations, symmetric SPH form, F_ij = dW/dr / r (grad_i W_ij = F_ij x_ij):
         dv_i/dt   = g - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) F_ij x_ij
         drho_i/dt = sum_j m_j v_ij . x_ij F_ij  [+ delta h c0 sum_j psi_ij . x_ij F_ij V_j]
-    Pi_ij acts on approaching fluid pairs (on wall pairs only with wall_mirror, below). With eta = 0 it is Monaghan's
+    Pi_ij acts on approaching fluid pairs (on wall pairs only with wall_damping, below). With eta = 0 it is Monaghan's
         Pi_ij = -alpha c0 mu_ij / rho_ij,  mu_ij = h v_ij . x_ij / (r^2 + 0.01 h^2);
     with eta > 0 the dissipation of the low-dissipation Riemann solver (Zhang, Hu & Adams 2017):
         Pi_ij = 2 P_d / (rho_i rho_j),  P_d = rho_ij beta dU / 2,  beta = min(eta dU, c0),
@@ -135,13 +141,15 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
     rho_ij is the pair's mean density. Against a wall the pair uses max(p_i / rho_i^2, wall_floor):
     wall_floor = 0, walls repel or do nothing, never attract; -inf, walls carry tension too (walls
     get no rates).
-    wall_mirror: fluid-wall pairs are damped too, with the wall particle's velocity replaced by
+    wall_damping (WALL_DAMPING): 0, wall pairs are not damped (free slip); 2, they are damped as
+    fluid pairs, with the wall particle's own velocity (the slide along the wall too: the walls of
+    Monaghan's and of PySPH's WCSPH); 1, they are damped with the wall particle's velocity replaced by
     the free-slip mirror of i's, v_j* = v_i - 2 ((v_i - v_j) . n_i) n_i: the pair closes at the
     normal approach only, v_ij* . x_ij = 2 ((v_i - v_j) . n_i)(n_i . x_ij), so sliding along a wall
     is not resisted, approaching it is, also at zero pressure (where a clipped wall does not push).
     n_i = -sum_w F_iw x_iw / |.|, the direction away from the walls in i's support, is kept in
     wall_normal (nf x 2; zero without wall neighbours) for the walls' reaction
-    (wall_reaction); wall_normal is not touched without wall_mirror.
+    (wall_reaction); wall_normal is touched only with wall_damping = 1.
     reconstruct: a fluid pair's dissipation acts on the approach that the particles' linear
     velocity fields do not explain (grad_v, renormalised_gradient of the velocity; Christensen 1990, Frontiere, Raskin
     & Owen 2017): each side's velocity is carried to the pair's midpoint, v_i - G_i x_ij / 2 and
@@ -182,7 +190,7 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
             dr = 0.0
             nwx = 0.0
             nwz = 0.0
-            if wall_mirror:
+            if wall_damping == 1:
                 # the wall particles end the row (ascending indices, boundary after fluid)
                 k = n_nbr[i] - 1
                 while k >= 0 and nbr[i, k] >= nf:
@@ -218,9 +226,9 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
                 if j >= nf:
                     # fluid-wall pair: with wall_floor = 0 a particle in tension is not drawn to the wall
                     cf = (max(pr_i, wall_floor) + p_over_rho2[j]) * f
-                    if wall_mirror:
-                        cf += _mirror_dissipation(vix - v[j, 0], viz - v[j, 1], nwx, nwz, dx, dz, r2, rho_i, rho[j],
-                                                  h, visc, eta, c0) * f
+                    if wall_damping > 0:
+                        cf += _wall_dissipation(vix - v[j, 0], viz - v[j, 1], nwx, nwz, dx, dz, r2, rho_i, rho[j],
+                                                h, visc, eta, c0, wall_damping == 1) * f
                     ax -= m_j * cf * dx
                     az -= m_j * cf * dz
                     dr += m_j * vf
@@ -433,7 +441,7 @@ def extrapolation_terms(tx, row0, nbr, n_nbr, x, rho, p, h, kernel, gx, gz, wsum
 
 
 @njit(parallel=True, cache=True)
-def wall_reaction(start, stop, nf, x, v, rho, p, m, h, kernel, wall_floor, with_pressure, wall_mirror, alpha, eta, c0,
+def wall_reaction(start, stop, nf, x, v, rho, p, m, h, kernel, wall_floor, with_pressure, wall_damping, alpha, eta, c0,
                   wall_normal, nbr, n_nbr, out):
     """The force that the fluid's wall pairs of fluid_rates put on boundary particles start..stop-1
     (the reaction of what the fluid feels from them; F_ij = dW/dr / r; boundary rows list fluid only):
@@ -441,9 +449,10 @@ def wall_reaction(start, stop, nf, x, v, rho, p, m, h, kernel, wall_floor, with_
     with_pressure: the pressure pairs (the bracket). Over a body's particles they are the load that
     conserves momentum with the fluid; the body is loaded by its surface pressure instead (the
     paper's method), so the two compare a load with what the fluid gave.
-    wall_mirror: the mirrored wall dissipation Pi*_ij, with the fluid particle's n_i of that
-    evaluation (fluid_rates' wall_normal). A body adds this part to its surface-pressure load, so
-    that the fluid and the body exchange its momentum."""
+    wall_damping > 0: the wall dissipation Pi*_ij of fluid_rates' wall_damping (1: mirrored, with the
+    fluid particle's n_i of that evaluation, fluid_rates' wall_normal; 2: on the wall's velocity). A
+    body adds this part to its surface-pressure load, so that the fluid and the body exchange its
+    momentum."""
     r2max = 4.0 * h * h
     inv_h = 1.0 / h
     visc = alpha * c0 * h
@@ -461,9 +470,12 @@ def wall_reaction(start, stop, nf, x, v, rho, p, m, h, kernel, wall_floor, with_
             coef = 0.0
             if with_pressure:
                 coef += max(p[i] / (rho[i] * rho[i]), wall_floor) + pr_j
-            if wall_mirror:
-                coef += _mirror_dissipation(v[i, 0] - v[j, 0], v[i, 1] - v[j, 1], wall_normal[i, 0], wall_normal[i, 1],
-                                            dx, dz, r2, rho[i], rho[j], h, visc, eta, c0)
+            if wall_damping > 0:
+                mirrored = wall_damping == 1
+                nx = wall_normal[i, 0] if mirrored else 0.0  # wall_normal is (nf, 2) only when mirrored
+                nz = wall_normal[i, 1] if mirrored else 0.0
+                coef += _wall_dissipation(v[i, 0] - v[j, 0], v[i, 1] - v[j, 1], nx, nz, dx, dz, r2, rho[i], rho[j], h,
+                                          visc, eta, c0, mirrored)
             cf = m[i] * coef * kernel_gradient_factor(np.sqrt(r2), inv_h, kernel)
             fx += cf * dx
             fz += cf * dz

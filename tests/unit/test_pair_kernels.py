@@ -302,40 +302,58 @@ def test_wall_reaction_is_what_the_fluid_gives_and_the_pressure_times_the_length
         assert abs(reaction[middle, 0].sum()) < 1e-9 * pressure * DX
 
 
-@pytest.mark.parametrize("eta", [0.0, 3.0], ids=["artificial_viscosity", "riemann"])
-def test_mirrored_wall_damps_the_approach_as_the_mirror_image_fluid_does(eta):
-    """wall_mirror against the method of images: fluid at rest pressure (p = 0, where a clipped wall
-    does not push) moving at (0.7, -0.3) m/s onto a flat wall gets, from its wall pairs, the
-    acceleration that fluid in the wall's place moving at the mirror velocity (0.7, +0.3) m/s would
-    give it; the slide alone (0.7, 0) m/s is not resisted; without wall_mirror nothing acts. The
-    wall's reaction (wall_reaction, its dissipation part) is minus what the fluid got, to round-off."""
+def _fluid_over_a_wall(v_fluid, damping, eta, v_wall=(0.0, 0.0), all_fluid=False):
+    """A 16 x 6 block of fluid at rho0 (p = 0, where a clipped wall does not push) moving at v_fluid
+    over a flat wall of wall_under(16) moving at v_wall: the fluid's accelerations from fluid_rates
+    with wall_damping = damping, and the walls' reaction to the dissipation (wall_reaction). With
+    all_fluid the wall's particles are fluid too (the method of images)."""
     kernel = KERNELS["wendland_c2"]
     x = lattice(nx=16, nz=6)
     nf = len(x)
     wall = wall_under(16)
     everything = np.concatenate([x, wall])
     n = len(everything)
+    fluid_count = n if all_fluid else nf
     rho, m, p = np.full(n, RHO0), np.full(n, RHO0 * DX**2), np.zeros(n)
+    v = np.concatenate([np.tile(v_fluid, (nf, 1)), np.tile(v_wall, (len(wall), 1))])
+    acc, drho = np.zeros((fluid_count, 2)), np.zeros(fluid_count)
+    normal = np.zeros((fluid_count, 2))
+    lists = lists_over(everything[:fluid_count], everything[fluid_count:])
+    fk.fluid_rates(fluid_count, everything, v, rho, p, m, H, kernel, 0.1, eta, C0, 0.0, 0.0, *lists.args, 0.0,
+                   fk.NO_GRADIENT, 0.0, damping, normal if damping == 1 else fk.NO_WALL_NORMAL, False,
+                   fk.NO_VELOCITY_GRADIENT, acc, drho, *fk.rates_scratch(fluid_count, n))
+    reaction = np.zeros((n - fluid_count, 2))
+    fk.wall_reaction(fluid_count, n, fluid_count, everything, v, rho, p, m, H, kernel, 0.0, False, damping, 0.1, eta, C0,
+                     normal if damping == 1 else fk.NO_WALL_NORMAL, *lists.args, reaction)
+    return acc[:nf], reaction, m[:nf]
 
-    def wall_rates(v_fluid, mirror, v_wall=(0.0, 0.0), fluid_count=nf):
-        v = np.concatenate([np.tile(v_fluid, (nf, 1)), np.tile(v_wall, (len(wall), 1))])
-        acc, drho = np.zeros((fluid_count, 2)), np.zeros(fluid_count)
-        normal = np.zeros((fluid_count, 2))
-        lists = lists_over(everything[:fluid_count], everything[fluid_count:])
-        fk.fluid_rates(fluid_count, everything, v, rho, p, m, H, kernel, 0.1, eta, C0, 0.0, 0.0, *lists.args, 0.0,
-                       fk.NO_GRADIENT, 0.0, mirror, normal, False, fk.NO_VELOCITY_GRADIENT, acc, drho,
-                       *fk.rates_scratch(fluid_count, n))
-        reaction = np.zeros((n - fluid_count, 2))
-        fk.wall_reaction(fluid_count, n, fluid_count, everything, v, rho, p, m, H, kernel, 0.0, False, True, 0.1, eta, C0,
-                         normal, *lists.args, reaction)
-        return acc[:nf], reaction
 
-    assert np.all(wall_rates((0.7, -0.3), False)[0] == 0.0)
-    assert np.abs(wall_rates((0.7, 0.0), True)[0]).max() < 1e-9
-    got, reaction = wall_rates((0.7, -0.3), True)
-    # the images as fluid: every particle fluid, the wall's moving at the mirror velocity
-    image = wall_rates((0.7, -0.3), False, v_wall=(0.7, 0.3), fluid_count=n)[0]
+@pytest.mark.parametrize("eta", [0.0, 3.0], ids=["artificial_viscosity", "riemann"])
+def test_mirrored_wall_damps_the_approach_as_the_mirror_image_fluid_does(eta):
+    """wall_damping 1 (mirrored) against the method of images: fluid moving at (0.7, -0.3) m/s onto
+    a flat wall gets, from its wall pairs, the acceleration that fluid in the wall's place moving at
+    the mirror velocity (0.7, +0.3) m/s would give it; the slide alone (0.7, 0) m/s is not resisted;
+    without wall damping nothing acts. The wall's reaction (wall_reaction, its dissipation part) is
+    minus what the fluid got, to round-off."""
+    mirrored = fk.WALL_DAMPING["mirrored"]
+    assert np.all(_fluid_over_a_wall((0.7, -0.3), fk.WALL_DAMPING["none"], eta)[0] == 0.0)
+    assert np.abs(_fluid_over_a_wall((0.7, 0.0), mirrored, eta)[0]).max() < 1e-9
+    got, reaction, m = _fluid_over_a_wall((0.7, -0.3), mirrored, eta)
+    image = _fluid_over_a_wall((0.7, -0.3), fk.WALL_DAMPING["none"], eta, v_wall=(0.7, 0.3), all_fluid=True)[0]
     assert np.all(got[:, 1] >= 0.0) and got[:, 1].max() > 1.0
     assert np.allclose(got, image, rtol=0.0, atol=1e-9 * np.abs(image).max())
-    given = (m[:nf, None] * got).sum(0)
+    given = (m[:, None] * got).sum(0)
+    assert np.allclose(reaction.sum(0), -given, rtol=0.0, atol=1e-9 * np.abs(given).max())
+
+
+@pytest.mark.parametrize("eta", [0.0, 3.0], ids=["artificial_viscosity", "riemann"])
+def test_a_wall_at_its_own_velocity_damps_the_slide_as_fluid_at_rest_in_its_place_does(eta):
+    """wall_damping 2 (wall_velocity): the wall pairs act as fluid at the wall's velocity (rest)
+    would, so the slide (0.7, 0) m/s is resisted too (the fluid is slowed along x); the reaction
+    is minus what the fluid got."""
+    got, reaction, m = _fluid_over_a_wall((0.7, 0.0), fk.WALL_DAMPING["wall_velocity"], eta)
+    image = _fluid_over_a_wall((0.7, 0.0), fk.WALL_DAMPING["none"], eta, all_fluid=True)[0]
+    assert np.allclose(got, image, rtol=0.0, atol=1e-9 * np.abs(image).max())
+    given = (m[:, None] * got).sum(0)
+    assert given[0] < 0.0
     assert np.allclose(reaction.sum(0), -given, rtol=0.0, atol=1e-9 * np.abs(given).max())
