@@ -29,7 +29,6 @@ class FluidSystem:
         self.p = np.zeros(s.n_particles)
         self.acc = np.zeros((nf, 2))
         self.drho = np.zeros(nf)
-        self.scratch = fk.rates_scratch(nf, s.n_particles)
         self.wall_wsum = np.zeros(s.n_particles - nf)
         self.neighbours = NeighbourList(s.grid_lower, s.grid_upper, s.h, s.n_particles, nf)
         self.gravity = (0.0, -s.gravity)
@@ -45,7 +44,7 @@ class FluidSystem:
         # walls damp the fluid's normal approach as a mirrored fluid neighbour would, or its approach and
         # slide as a fluid neighbour at the wall's velocity would (kernels.fluid.fluid_rates)
         self.wall_damping = fk.WALL_DAMPING[num.wall_dissipation]
-        self.wall_normal = np.zeros((nf, 2)) if num.wall_dissipation == "mirrored" else fk.NO_WALL_NORMAL
+        self.wall_normal = np.zeros((nf, 2)) if self.wall_damping == fk.WALL_DAMPING["mirrored"] else fk.NO_WALL_NORMAL
         # the dissipation acts on what each side's linear velocity field leaves of the approach
         self.reconstruct = num.dissipation_reconstruction == "linear"
         self.grad_v = np.zeros((nf, 4)) if self.reconstruct else fk.NO_VELOCITY_GRADIENT
@@ -63,6 +62,8 @@ class FluidSystem:
             self.grad_rho[:, 1] = -s.rho0 * s.gravity / (s.c0 * s.c0)
             self.renormalise = num.density_diffusion.form == "renormalised"
             self.rho_column = self.rho.reshape(-1, 1)  # the density as the one field of renormalised_gradient
+        # partial-sum columns: fluid_rates 3, the renormalised density gradient 5, the velocity's 7
+        self.scratch = fk.rates_scratch(nf, s.n_particles, 7 if self.reconstruct else 5 if self.renormalise else 3)
         self.components = list(components or [])
         self.state = [self.x[:nf], self.v[:nf], self.rho[:nf]]
         self.rates = [self.v[:nf], self.acc, self.drho]

@@ -83,11 +83,11 @@ def _pressure_over_density2(p, rho, out):
         out[i] = p[i] / (rho[i] * rho[i])
 
 
-def rates_scratch(nf, n_particles):
-    """The scratch arrays of the pair loops: p / rho^2 per particle, and one (nf, 7) partial-sum
-    block per thread (the chunks of fluid_rates, 3 columns, and renormalised_gradient, 5 for the
-    density, 7 for the velocity)."""
-    return np.zeros(n_particles), np.zeros((numba.get_num_threads(), nf, 7))
+def rates_scratch(nf, n_particles, n_columns=7):
+    """The scratch arrays of the pair loops: p / rho^2 per particle, and one (nf, n_columns)
+    partial-sum block per thread (the chunks of fluid_rates need 3 columns, renormalised_gradient
+    5 for the density, 7 for the velocity)."""
+    return np.zeros(n_particles), np.zeros((numba.get_num_threads(), nf, n_columns))
 
 
 NO_GRADIENT = np.zeros((1, 2))  # fluid_rates' grad when delta = 0
@@ -456,6 +456,7 @@ def wall_reaction(start, stop, nf, x, v, rho, p, m, h, kernel, wall_floor, with_
     r2max = 4.0 * h * h
     inv_h = 1.0 / h
     visc = alpha * c0 * h
+    mirrored = wall_damping == 1
     for j in prange(start, stop):
         fx = 0.0
         fz = 0.0
@@ -471,7 +472,6 @@ def wall_reaction(start, stop, nf, x, v, rho, p, m, h, kernel, wall_floor, with_
             if with_pressure:
                 coef += max(p[i] / (rho[i] * rho[i]), wall_floor) + pr_j
             if wall_damping > 0:
-                mirrored = wall_damping == 1
                 nx = wall_normal[i, 0] if mirrored else 0.0  # wall_normal is (nf, 2) only when mirrored
                 nz = wall_normal[i, 1] if mirrored else 0.0
                 coef += _wall_dissipation(v[i, 0] - v[j, 0], v[i, 1] - v[j, 1], nx, nz, dx, dz, r2, rho[i], rho[j], h,
