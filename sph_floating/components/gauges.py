@@ -15,6 +15,21 @@ from ..schedules import TimeInterval
 from .base import Component
 
 
+def surface_height(fraction: np.ndarray, zs: np.ndarray) -> float:
+    """z where the fluid fraction sampled at zs (ascending) first falls through 1/2 above its
+    first point over 3/4 (module docstring); nan where it never exceeds 3/4."""
+    wet = np.nonzero(fraction > 0.75)[0]
+    if len(wet) == 0:
+        return float("nan")
+    k0 = wet[0]
+    below = np.nonzero(fraction[k0:] < 0.5)[0]
+    if len(below) == 0:
+        return float(zs[-1])
+    k = k0 + below[0]
+    f0, f1 = fraction[k - 1], fraction[k]
+    return float(zs[k - 1] + (f0 - 0.5) / (f0 - f1) * (zs[k] - zs[k - 1]))
+
+
 class Gauges(Component):
     """The case's gauges: a recorder only (run.h5 /gauges/<name>, gauges.csv)."""
 
@@ -57,24 +72,12 @@ class GaugeRecorder:
         tops = [b.z[1] for b in case.fluid.blocks if b.x[0] <= x <= b.x[1]]
         return max(tops) if tops else float("nan")
 
-    def surface(self, fraction: np.ndarray) -> float:
-        wet = np.nonzero(fraction > 0.75)[0]
-        if len(wet) == 0:
-            return float("nan")
-        k0 = wet[0]
-        below = np.nonzero(fraction[k0:] < 0.5)[0]
-        if len(below) == 0:
-            return float(self.zs[-1])
-        k = k0 + below[0]
-        f0, f1 = fraction[k - 1], fraction[k]
-        return float(self.zs[k - 1] + (f0 - 0.5) / (f0 - f1) * (self.zs[k] - self.zs[k - 1]))
-
     def sample(self, system) -> list[float]:
         p, wsum = system.interpolate_pressure(self.points, self.acc)
         values = [0.0] * len(self.specs)
         n = len(self.zs)
         for j, i in enumerate(self.elev_index):
-            values[i] = self.surface(wsum[j * n:(j + 1) * n] * self.volume) - self.still_level[i]
+            values[i] = surface_height(wsum[j * n:(j + 1) * n] * self.volume, self.zs) - self.still_level[i]
         base = n * len(self.elev_index)
         for j, i in enumerate(self.probe_index):
             values[i] = float(p[base + j])
