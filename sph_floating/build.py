@@ -65,7 +65,7 @@ class Scene:
         if num.tension == "clipped":
             parts.append("tension clipped")
         if self.wavemaker is not None:
-            parts.append("piston wavemaker")
+            parts.append(("absorbing " if self.case.wavemaker.absorption else "") + "piston wavemaker")
         if self.case.beach is not None:
             parts.append("beach")
         if self.case.gauges is not None:
@@ -246,8 +246,20 @@ def build_scene(case: Case) -> Scene:
             raise CaseError(f"wavemaker.x: {wm.x} leaves no room behind the paddle for a stroke of "
                             f"{target.amplitude:.4g} m and {n_layers} layers of {dx} m; move it right")
         paddle = lattice(wm.x - n_layers * dx, wm.x, 0.0, case.tank.height, dx)
-        wavemaker = Piston(wm, target, cursor + sum(len(p) for _, p in static),
-                           cursor + sum(len(p) for _, p in static) + len(paddle), paddle)
+        start = cursor + sum(len(p) for _, p in static)
+        if wm.absorption:
+            from .components.absorbing_piston import SENSOR_OFFSET_H, AbsorbingPiston
+
+            sensor = wm.x + SENSOR_OFFSET_H * h
+            if target.k * SENSOR_OFFSET_H * h > 1.0:  # the lag's phase theta_T, a radian: cos(theta_T) near 0 beyond
+                raise CaseError(f"wavemaker.absorption: the paddle's sensor, {SENSOR_OFFSET_H:g} h = {SENSOR_OFFSET_H * h:.4g} m "
+                                f"in front of it, is {target.k * SENSOR_OFFSET_H * h:.2f} rad of the {target.wavelength:.4g} m "
+                                f"wave out; at most 1 rad is allowed: refine numerics.dx")
+            level = max((b.z[1] for b in case.fluid.blocks if b.x[0] <= sensor <= b.x[1]), default=target.depth)
+            wavemaker = AbsorbingPiston(wm, target, start, start + len(paddle), paddle, h=h, dx=dx, gravity=max(g, 1e-9),
+                                        level=level, top=case.tank.height + 2 * h)
+        else:
+            wavemaker = Piston(wm, target, start, start + len(paddle), paddle)
         static.append(("piston", paddle))
     for name, pts in static:
         groups.append(Group(name, cursor, cursor + len(pts), BOUNDARY))

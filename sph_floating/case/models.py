@@ -364,6 +364,12 @@ class PistonWavemaker(Model):
     period: float | None = Field(None, gt=0.0, le=1.0e3, description="Target wave period T [s] (with wave_height).")
     t_delay: float = Field(0.0, ge=0.0, le=1.0e6, description="The paddle is at rest until this time [s].")
     ramp_periods: float = Field(0.0, ge=0.0, le=100.0, description="Periods over which the stroke ramps up (0: none).")
+    absorption: bool = Field(
+        False,
+        description="Active absorption: the paddle also moves to cancel the waves that come back to it (a body's, "
+                    "the beach's), by feedback of the elevation it measures 2h in front of its face, tuned to send "
+                    "back none at its own frequency (docs/method.md). false: a rigid paddle, which reflects them.",
+    )
 
     @model_validator(mode="after")
     def _one_spec(self) -> PistonWavemaker:

@@ -57,3 +57,21 @@ numerics: {dx: 0.02}
 time: {t_end: 0.04, output_every: 0.01}
 """)
     _compare(tmp_path, case)
+
+
+def test_resume_with_an_absorbing_paddle_is_bit_for_bit(tmp_path):
+    """The paddle's correction and level (its ODE state) come back from the checkpoint."""
+    case = tmp_path / "paddle.yaml"
+    case.write_text("""
+name: paddle
+tank: {length: 1.5, height: 0.5}
+fluid: {sound_speed: 15.0, blocks: [{x: [0.1, 1.5], z: [0.0, 0.3]}]}
+wavemaker: {kind: piston, x: 0.1, amplitude: 0.02, omega: 6.0, absorption: true}
+numerics: {dx: 0.02}
+time: {t_end: 0.04, output_every: 0.01}
+""")
+    _compare(tmp_path, case)
+    with h5py.File(tmp_path / "full" / "run.h5") as f, h5py.File(tmp_path / "part" / "run.h5") as g:
+        for key in ("time", "displacement", "correction"):
+            assert np.array_equal(f[f"wavemaker/{key}"][:], g[f"wavemaker/{key}"][:]), key
+        assert np.abs(f["wavemaker/correction"][:]).max() > 0.0  # the correction is not idle
