@@ -11,13 +11,17 @@ description: >
   a 1:3.3 beach from x = 5 m. The box rolls about 45 deg with a period of 1.1 s, lightly
   damped; so far from the paddle, the waves (a one-period ramp softens their front) reach it at
   about t = 6 s. The launch angle of 2 deg stands for the imperfection of a real
-  launch: the upright attitude is an unstable equilibrium. The default scheme (wendland_hydrostatic,
-  with delta-SPH) matters here: without density diffusion a body that lands on the water keeps a
-  spuriously compressed layer of fluid under it. On it the box rolls within 39.1-49.5 deg over
-  5-6 s, and the upstream gauge (1.5 m) sees 0.087 m over 6.0-8.5 s, 31 % below the linear
-  height (scripts/box_in_waves_report.py): the same at dx = 0.01; without the box 21 % below
-  (its own radiated waves reach the gauge), and the steep wave's linear height is not reached
-  (docs/schemes.md, "One scheme for every scene").
+  launch: the upright attitude is an unstable equilibrium. The paddle absorbs (wavemaker.absorption):
+  the waves the box makes as it lands and turns reach the paddle 3.3 m away and, from a rigid
+  paddle, come back to it at 4-6 s and set it rolling again (39.4-48.4 deg over 5-6 s with a plain
+  wall for the paddle, 42.8-46.7 deg in a flat 20 m tank with the box 10 m from either end); a
+  laboratory flume's paddle absorbs them too. On the
+  default scheme the box rolls within 42.4-46.5 deg (mean 44.7) over 5-6 s (rigid paddle:
+  40.0-49.0), and the upstream gauge (1.5 m) sees 0.101 m over 6.0-8.5 s, 20 % below the linear
+  height (rigid: 0.085 m, 32 % below) (scripts/box_in_waves_report.py): the paddle's feedback
+  also makes up part of the steep wave's shortfall at its sensor; without the box 21 % below with
+  a rigid paddle (its own radiated waves reach the gauge), and the steep wave's linear height is
+  not reached (docs/schemes.md, "One scheme for every scene", "An absorbing paddle").
   The automatic c0 (31 m/s) is kept: with c0 = 20 m/s the landing and the rolling corners reached
   Mach 0.14.
 tank: {length: 7.0, height: 1.0}
@@ -26,7 +30,7 @@ fluid:
   sound_speed: auto
   blocks:
     - {x: [0.1, 7.0], z: [0.0, 0.5]}
-wavemaker: {kind: piston, x: 0.1, amplitude: 0.03572, omega: 6.5222, t_delay: 2.89, ramp_periods: 1.0}
+wavemaker: {kind: piston, x: 0.1, amplitude: 0.03572, omega: 6.5222, t_delay: 2.89, ramp_periods: 1.0, absorption: true}
 beach: {x_start: 5.0, slope: 0.3}
 bodies:
   box:
