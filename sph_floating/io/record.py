@@ -130,9 +130,10 @@ class RunRecord:
                     if isinstance(sub, h5py.Group):
                         cut(sub)
 
-            for name in ("series", "bodies", "gauges"):
-                if name in f:
-                    cut(f[name])
+            # every time series: the run's, the bodies', the gauges', a component's (/wavemaker)
+            for name, group in f.items():
+                if name not in ("snapshots", "particles") and isinstance(group, h5py.Group):
+                    cut(group)
         return self
 
     def set_case(self, case_yaml: str) -> None:

@@ -23,11 +23,13 @@ def _final(run_dir):
         return out, dict(f.attrs)
 
 
-def _compare(tmp_path, case, extra=()):
+def _compare(tmp_path, case, extra=(), after_part=None):
     full, part = tmp_path / "full", tmp_path / "part"
     assert main(["run", str(case), "--out", str(full), *BASE, *extra, "--set", "time.t_end=0.04"]) == 0
     assert main(["run", str(case), "--out", str(part), *BASE, *extra, "--set", "time.t_end=0.02"]) == 0
     assert (part / "checkpoint.h5").exists()
+    if after_part is not None:
+        after_part(part)
     steps_before = json.loads((part / "summary.json").read_text())["steps"]
     assert main(["run", "--resume", str(part), "--quiet", "--set", "time.t_end=0.04"]) == 0
     resumed = json.loads((part / "summary.json").read_text())
@@ -70,7 +72,15 @@ wavemaker: {kind: piston, x: 0.1, amplitude: 0.02, omega: 6.0, absorption: true}
 numerics: {dx: 0.02}
 time: {t_end: 0.04, output_every: 0.01}
 """)
-    _compare(tmp_path, case)
+
+    def written_after_the_checkpoint(part):
+        # as a run killed after a flush that no checkpoint followed: the resume must drop the row
+        with h5py.File(part / "run.h5", "a") as f:
+            for ds in f["wavemaker"].values():
+                ds.resize(len(ds) + 1, axis=0)
+                ds[-1] = 0.03
+
+    _compare(tmp_path, case, after_part=written_after_the_checkpoint)
     with h5py.File(tmp_path / "full" / "run.h5") as f, h5py.File(tmp_path / "part" / "run.h5") as g:
         for key in ("time", "displacement", "correction"):
             assert np.array_equal(f[f"wavemaker/{key}"][:], g[f"wavemaker/{key}"][:]), key
