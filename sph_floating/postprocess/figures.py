@@ -181,6 +181,23 @@ def gauge_figure(runs: list[Run], compares: list[CompareData], refs: References 
     return _finish(fig, axes)
 
 
+WAVEMAKER_PANELS = [Panel("displacement", "displacement", None, "paddle displacement X [m]"),
+                    Panel("correction", "correction", None, r"absorption correction $\xi$ [m]"),
+                    Panel("sensor_eta", "sensor_eta", None, r"elevation at the sensor $\eta_m$ [m]")]
+
+
+def wavemaker_figure(runs: list[Run]) -> Figure | None:
+    """An absorbing paddle's displacement, its correction and what its sensor measured."""
+    data = [(r.label, r.wavemaker) for r in runs if r.wavemaker]
+    if not data:
+        return None
+    fig, axes = _new_figure(len(WAVEMAKER_PANELS), "absorbing paddle (run.h5 /wavemaker)")
+    for ax, panel in zip(axes, WAVEMAKER_PANELS):
+        _plot_runs(ax, data, panel, None)
+        ax.set_ylabel(panel.label)
+    return _finish(fig, axes)
+
+
 def pressure_profile_figure(profile: PressureProfile, run: Run) -> Figure:
     """Each fluid particle's pressure against its height at the last snapshot, with the exact profile."""
     t = run.snapshot_times[-1] if len(run.snapshot_times) else math.nan
@@ -254,7 +271,8 @@ def postprocess(runs: list[Run], out_dir: Path, compares: list[CompareData], win
     figs = body_figures(runs, compares, window, refs)
     cavity, csvs = cavity_figures(runs, out_dir)
     figs.update(cavity)
-    for name, fig in (("gauges", gauge_figure(runs, compares, refs)), ("diagnostics", diagnostics_figure(runs))):
+    for name, fig in (("gauges", gauge_figure(runs, compares, refs)), ("wavemaker", wavemaker_figure(runs)),
+                      ("diagnostics", diagnostics_figure(runs))):
         if fig is not None:
             figs[name] = fig
     if refs.pressure_profile is not None:

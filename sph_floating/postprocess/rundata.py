@@ -28,6 +28,7 @@ class Run:
     bodies: dict[str, dict[str, np.ndarray]]
     gauges: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
     snapshot_times: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    wavemaker: dict[str, np.ndarray] = field(default_factory=dict)  # an absorbing paddle's record
 
     @property
     def label(self) -> str:
@@ -114,10 +115,11 @@ def load_run(run_dir: Path) -> Run:
     def read(f):
         return (_rows(f["series"]) if "series" in f else {}, _groups(f, "bodies"), _groups(f, "gauges"),
                 f["snapshots/time"][:] if "snapshots/time" in f else np.zeros(0),
-                float(f.attrs["stats_dx"]) if "stats_dx" in f.attrs else _case_dx(f))
+                float(f.attrs["stats_dx"]) if "stats_dx" in f.attrs else _case_dx(f),
+                _rows(f["wavemaker"]) if "wavemaker" in f else {})
 
-    series, bodies, gauges, times, dx = read_record(run_dir, read)
+    series, bodies, gauges, times, dx, wavemaker = read_record(run_dir, read)
     summary_path = run_dir / "summary.json"
     summary = json.loads(summary_path.read_text()) if summary_path.is_file() else {}
     dx = summary.get("dx", dx)
-    return Run(run_dir, summary, dx, series, bodies, gauges, times)
+    return Run(run_dir, summary, dx, series, bodies, gauges, times, wavemaker)

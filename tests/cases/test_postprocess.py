@@ -59,6 +59,12 @@ def test_postprocess_plain_run_and_gauges(tmp_path, capsys):
         f["gauges/p1/time"], f["gauges/p1/p"] = t, 1000.0 + t
     assert main(["postprocess", str(run)]) == 0
     assert str(run / "plots" / "gauges.png") in capsys.readouterr().out.split()
+    with h5py.File(run / "run.h5", "a") as f:  # an absorbing paddle's record
+        for key in ("displacement", "correction", "sensor_eta"):
+            f[f"wavemaker/{key}"] = 0.01 * np.sin(600 * t)
+        f["wavemaker/time"] = t
+    assert main(["postprocess", str(run)]) == 0
+    assert str(run / "plots" / "wavemaker.png") in capsys.readouterr().out.split()
 
 
 def test_export_reproduces_the_vtu_files(tmp_path, capsys):
