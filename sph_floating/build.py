@@ -251,7 +251,7 @@ def build_scene(case: Case) -> Scene:
             from .components.absorbing_piston import SENSOR_OFFSET_H, AbsorbingPiston
 
             sensor = wm.x + SENSOR_OFFSET_H * h
-            if target.k * SENSOR_OFFSET_H * h > 1.0:  # the lag's phase theta_T, a radian: cos(theta_T) near 0 beyond
+            if target.k * SENSOR_OFFSET_H * h > 1.0:  # the lag makes up theta_T + 0.16: its gain 1 / cos grows fast toward pi / 2
                 raise CaseError(f"wavemaker.absorption: the paddle's sensor, {SENSOR_OFFSET_H:g} h = {SENSOR_OFFSET_H * h:.4g} m "
                                 f"in front of it, is {target.k * SENSOR_OFFSET_H * h:.2f} rad of the {target.wavelength:.4g} m "
                                 f"wave out; at most 1 rad is allowed: refine numerics.dx")
