@@ -50,6 +50,7 @@ def validate_report(case: Case) -> str:
                      f"({w.steepness / w.breaking_steepness:.0%} of the breaking limit {w.breaking_steepness:.3g})")
         if w.steepness > w.breaking_steepness:
             lines.append("warning: the target wave is steeper than Miche's breaking limit")
+        lines.extend(scene.wavemaker.describe())
     for body in scene.bodies:
         pr = body.props
         q, _ = body.initial_state()

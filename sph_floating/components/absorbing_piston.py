@@ -24,10 +24,11 @@ e_mean and the -xi / tau term are the two high-passes P: they keep the paddle fr
 on a change of mean level (a floating body's displacement raises it) or the waves' set-down,
 and make it rigid below about 1 / tau. At omega_T they lead by phi = 2 atan(1 / (omega_T tau));
 the lag, tau_lag = tan(theta_T + phi) / omega_T, takes that and the sensor's theta_T back, and
-G = 1 / (q_T |P|^2 cos(theta_T + phi)) (`feedback`). R is 0 at omega_T, 0.1-0.2 at half or twice
-it and 1 as omega -> 0 (`reflection_coefficient`). The shallow-water gain sqrt(g/h) with no lag
-and no drift terms gives R = (1 - beta exp(i theta)) / (1 + beta exp(-i theta)), beta = sqrt(g/h) q:
-0.1-0.2 at kh 1-2 with the sensor 2h out.
+G = 1 / (q_T |P|^2 cos(theta_T + phi)) (`feedback`). R is 0 at omega_T, about 0.1 at half of it,
+0.2-0.6 at twice it (the sensor's phase grows with k) and 1 as omega -> 0 (`reflection_coefficient`).
+The shallow-water gain sqrt(g/h) with no lag and no drift terms gives
+R = (1 - beta exp(i theta)) / (1 + beta exp(-i theta)), beta = sqrt(g/h) q: 0.1-0.2 at kh 1-2 with
+the sensor 2h out.
 
 eta_m: the surface elevation over the still level measured SENSOR_OFFSET_H h in front of the moving
 face (the first distance at which the fluid fraction's kernel sum is not cut by the paddle;
@@ -164,6 +165,13 @@ class AbsorbingPiston(Piston):
 
     def recorders(self):
         return [PaddleRecorder(self)]
+
+    def describe(self) -> list[str]:
+        r = [abs(reflection_coefficient(f * self.target.omega, self.level, self.gravity, self.offset, self.target.omega))
+             for f in (0.5, 2.0)]
+        return [f"absorbing paddle: sensor {self.offset:.4g} m in front of its face ({self.target.k * self.offset:.2f} rad "
+                f"of the wave); sends back none of a returning wave at its own frequency, {r[0]:.2f} at half, "
+                f"{r[1]:.2f} at twice it, all of a slow change of level (below 1 / tau, tau = {self.tau:.3g} s)"]
 
     def state_for_checkpoint(self) -> dict:
         # the rates too: a checkpoint taken with fresh rates resumes without evaluating them again

@@ -127,6 +127,10 @@ class Piston(Component):
     def motion(self, t: float) -> tuple[float, float, float]:
         return paddle_motion(self.spec, self.target, t)
 
+    def describe(self) -> list[str]:
+        """Lines for `sphfloat validate` beyond the target wave: none for a rigid paddle."""
+        return []
+
     def place(self, t: float, system) -> None:
         x, v, acc = self.motion(t)
         sl = slice(self.start, self.stop)

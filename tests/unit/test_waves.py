@@ -96,3 +96,15 @@ def test_absorbing_paddle_needs_its_sensor_within_a_radian_of_the_wave():
             "numerics": {"dx": 0.05}, "time": {"t_end": 1.0, "output_every": 0.5}}
     with pytest.raises(CaseError, match="wavemaker.absorption"):
         build_scene(validate_case(data))
+
+
+def test_validate_describes_the_absorbing_paddle_and_nothing_for_a_rigid_one():
+    from sph_floating.build import build_scene
+    from sph_floating.components.absorbing_piston import reflection_coefficient
+
+    box = build_scene(load_case(CASES / "box_in_waves.yaml"))
+    (line,) = box.wavemaker.describe()
+    w = box.wavemaker.target
+    half = abs(reflection_coefficient(0.5 * w.omega, 0.5, 9.81, box.wavemaker.offset, w.omega))
+    assert line.startswith("absorbing paddle: sensor 0.06 m") and f"{half:.2f} at half" in line
+    assert build_scene(load_case(CASES / "regular_waves.yaml")).wavemaker.describe() == []
