@@ -249,13 +249,16 @@ def build_scene(case: Case) -> Scene:
         start = cursor + sum(len(p) for _, p in static)
         if wm.absorption:
             from .components.absorbing_piston import SENSOR_OFFSET_H, AbsorbingPiston
+            from .components.gauges import still_level
 
             sensor = wm.x + SENSOR_OFFSET_H * h
             if target.k * SENSOR_OFFSET_H * h > 1.0:  # the lag makes up theta_T + 0.16: its gain 1 / cos grows fast toward pi / 2
                 raise CaseError(f"wavemaker.absorption: the paddle's sensor, {SENSOR_OFFSET_H:g} h = {SENSOR_OFFSET_H * h:.4g} m "
                                 f"in front of it, is {target.k * SENSOR_OFFSET_H * h:.2f} rad of the {target.wavelength:.4g} m "
                                 f"wave out; at most 1 rad is allowed: refine numerics.dx")
-            level = max((b.z[1] for b in case.fluid.blocks if b.x[0] <= sensor <= b.x[1]), default=target.depth)
+            level = still_level(case, sensor)
+            if not math.isfinite(level):
+                level = target.depth
             wavemaker = AbsorbingPiston(wm, target, start, start + len(paddle), paddle, h=h, dx=dx, gravity=max(g, 1e-9),
                                         level=level, top=case.tank.height + 2 * h)
         else:

@@ -54,6 +54,7 @@ import math
 
 import numpy as np
 
+from ..io.table import write_table
 from ..schedules import IterationInterval
 from .gauges import surface_height
 from .waves import Piston, biesel_height_over_stroke, wavenumber
@@ -166,9 +167,14 @@ class AbsorbingPiston(Piston):
     def recorders(self):
         return [PaddleRecorder(self)]
 
+    def reflections(self) -> tuple[float, float]:
+        """|R| at half and twice the target frequency (0 at it by construction)."""
+        half, twice = (abs(reflection_coefficient(f * self.target.omega, self.level, self.gravity, self.offset,
+                                                  self.target.omega)) for f in (0.5, 2.0))
+        return half, twice
+
     def describe(self) -> list[str]:
-        r = [abs(reflection_coefficient(f * self.target.omega, self.level, self.gravity, self.offset, self.target.omega))
-             for f in (0.5, 2.0)]
+        r = self.reflections()
         return [f"absorbing paddle: sensor {self.offset:.4g} m in front of its face ({self.target.k * self.offset:.2f} rad "
                 f"of the wave); sends back none of a returning wave at its own frequency, {r[0]:.2f} at half, "
                 f"{r[1]:.2f} at twice it, all of a slow change of level (below 1 / tau, tau = {self.tau:.3g} s)"]
@@ -183,10 +189,9 @@ class AbsorbingPiston(Piston):
         self.eta = state["sensor_eta"]
 
     def summary(self) -> dict:
-        # 0 at the target frequency by construction: R is worth reporting an octave either side
-        r = {f"absorption_reflection_at_{factor:g}_omega": abs(reflection_coefficient(
-            factor * self.target.omega, self.level, self.gravity, self.offset, self.target.omega)) for factor in (0.5, 2.0)}
-        return {"wavemaker": {**r, "absorption_sensor_distance": self.offset}}
+        half, twice = self.reflections()
+        return {"wavemaker": {"absorption_reflection_at_0.5_omega": half, "absorption_reflection_at_2_omega": twice,
+                              "absorption_sensor_distance": self.offset}}
 
 
 class PaddleRecorder:
@@ -214,8 +219,5 @@ class PaddleRecorder:
 
     def write_csv(self, run_dir, record) -> None:
         g = record.f["wavemaker"]
-        cols = np.column_stack([g[k][:] for k in ("time", "displacement", "correction", "sensor_eta")])
-        with open(run_dir / "wavemaker.csv", "w") as fh:
-            fh.write("time [s],displacement [m],correction [m],sensor_eta [m]\n")
-            for row in cols:
-                fh.write(",".join("%.9g" % v for v in row) + "\n")
+        write_table(run_dir / "wavemaker.csv", ["time [s]", "displacement [m]", "correction [m]", "sensor_eta [m]"],
+                    [g[k][:] for k in ("time", "displacement", "correction", "sensor_eta")])

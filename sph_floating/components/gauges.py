@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..io.table import write_table
 from ..schedules import TimeInterval
 from .base import Component
 
@@ -28,6 +29,12 @@ def surface_height(fraction: np.ndarray, zs: np.ndarray) -> float:
     k = k0 + below[0]
     f0, f1 = fraction[k - 1], fraction[k]
     return float(zs[k - 1] + (f0 - 0.5) / (f0 - f1) * (zs[k] - zs[k - 1]))
+
+
+def still_level(case, x: float) -> float:
+    """The top of the case's fluid blocks over x (the still level there); nan where none is."""
+    tops = [b.z[1] for b in case.fluid.blocks if b.x[0] <= x <= b.x[1]]
+    return max(tops) if tops else float("nan")
 
 
 class Gauges(Component):
@@ -64,13 +71,8 @@ class GaugeRecorder:
         self.probe_index = [i for i, s in enumerate(self.specs) if s.kind == "pressure"]
         self.points = np.ascontiguousarray(np.concatenate(lines + ([np.array(probes)] if probes else [])))
         self.acc = np.zeros_like(self.points)
-        self.still_level = [self._still_level(case, s.x) for s in self.specs]
+        self.still_level = [still_level(case, s.x) for s in self.specs]
         self.rows: list[list[float]] = []
-
-    @staticmethod
-    def _still_level(case, x: float) -> float:
-        tops = [b.z[1] for b in case.fluid.blocks if b.x[0] <= x <= b.x[1]]
-        return max(tops) if tops else float("nan")
 
     def sample(self, system) -> list[float]:
         p, wsum = system.interpolate_pressure(self.points, self.acc)
@@ -102,7 +104,4 @@ class GaugeRecorder:
         for name, spec in zip(self.names, self.specs):
             cols.append(record.f[f"gauges/{name}/{'eta' if spec.kind == 'elevation' else 'p'}"][:])
         head = ["time [s]"] + [f"{n} [{'m' if s.kind == 'elevation' else 'Pa'}]" for n, s in zip(self.names, self.specs)]
-        with open(run_dir / "gauges.csv", "w") as fh:
-            fh.write(",".join(head) + "\n")
-            for row in np.column_stack(cols):
-                fh.write(",".join("%.9g" % v for v in row) + "\n")
+        write_table(run_dir / "gauges.csv", head, cols)

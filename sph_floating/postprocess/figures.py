@@ -150,14 +150,20 @@ def body_figures(runs: list[Run], compares: list[CompareData], window: float | N
     return figs
 
 
+def _panels_figure(runs_data: list[tuple[str, dict]], panels: list[Panel], title: str) -> tuple[Figure, list]:
+    """One axis per panel, every run's curve on each."""
+    fig, axes = _new_figure(len(panels), title)
+    for ax, panel in zip(axes, panels):
+        _plot_runs(ax, runs_data, panel, None)
+        ax.set_ylabel(panel.label)
+    return fig, axes
+
+
 def diagnostics_figure(runs: list[Run]) -> Figure | None:
     runs_data = [(r.label, r.series) for r in runs if r.series.get("time") is not None and len(r.series["time"])]
     if not runs_data:
         return None
-    fig, axes = _new_figure(len(DIAGNOSTICS), "global diagnostics of the fluid")
-    for ax, panel in zip(axes, DIAGNOSTICS):
-        _plot_runs(ax, runs_data, panel, None)
-        ax.set_ylabel(panel.label)
+    fig, axes = _panels_figure(runs_data, DIAGNOSTICS, "global diagnostics of the fluid")
     axes[-1].set_yscale("log")  # dt spans decades when a body slams
     return _finish(fig, axes)
 
@@ -191,11 +197,7 @@ def wavemaker_figure(runs: list[Run]) -> Figure | None:
     data = [(r.label, r.wavemaker) for r in runs if r.wavemaker]
     if not data:
         return None
-    fig, axes = _new_figure(len(WAVEMAKER_PANELS), "absorbing paddle (run.h5 /wavemaker)")
-    for ax, panel in zip(axes, WAVEMAKER_PANELS):
-        _plot_runs(ax, data, panel, None)
-        ax.set_ylabel(panel.label)
-    return _finish(fig, axes)
+    return _finish(*_panels_figure(data, WAVEMAKER_PANELS, "absorbing paddle (run.h5 /wavemaker)"))
 
 
 def pressure_profile_figure(profile: PressureProfile, run: Run) -> Figure:
