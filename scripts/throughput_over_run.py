@@ -1,9 +1,11 @@
 #!/usr/bin/env python
 """Throughput over a whole run: the dam break of scripts/bench_peers.py (23 618 particles) to 0.7 s,
-printed every 300 steps (ms per step, neighbour-list rebuilds, largest speed), then the mean
-throughput over the run against that of its first 300 steps.
+printed every 100 steps (ms per step, neighbour-list rebuilds, largest speed), then the mean
+throughput over the run against that of its first 300 steps: as timed at the start, and as timed
+in slices of 5 steps after every 100 of the run (a second copy of the case stepping through its
+first 300 steps again and again), which the machine's swings in speed cancel out of.
 
-    python scripts/throughput_over_run.py [--t-end 0.7] [--chunk 300]
+    python scripts/throughput_over_run.py [--t-end 0.7] [--chunk 100] [--first 300] [--slice 5]
     python scripts/throughput_over_run.py --rates-at 0 0.3 0.55 0.7 [--against OLD/fluid.py]
 Time loop only (compilation excluded). Run it alone on the machine. With --rates-at, instead:
 `fluid_rates` (the pair loop alone) timed on the run's state at each of those times, 40 calls;
@@ -78,7 +80,9 @@ def time_fluid_rates(sim: Simulation, times: list[float], against: types.ModuleT
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--t-end", type=float, default=0.7)
-    ap.add_argument("--chunk", type=int, default=300)
+    ap.add_argument("--chunk", type=int, default=100, help="steps between printed rows")
+    ap.add_argument("--first", type=int, default=300, help="the first steps, whose throughput the run's is compared with")
+    ap.add_argument("--slice", type=int, default=5, help="steps of the interleaved first steps after each chunk")
     ap.add_argument("--rates-at", nargs="+", type=float, help="time fluid_rates on the states at these times [s]")
     ap.add_argument("--against", type=Path, help="another fluid.py whose fluid_rates to time alternately")
     args = ap.parse_args()
@@ -91,21 +95,34 @@ def main() -> None:
     if args.rates_at:
         time_fluid_rates(sim, sorted(args.rates_at), load_kernels(args.against) if args.against else None)
         return
+    # the first `first` steps again, in slices between the run's chunks, from a second copy of the case
+    # (rebuilt when it gets past them): both rates are then taken over the same minutes, so the
+    # machine's slow swings in speed cancel out of their ratio
+    early, early_steps, early_wall = Simulation(build_scene(case)), 0, 0.0
     steps, wall, first = 0, 0.0, None
-    print("| t [s] | ms per step | rebuilds | max speed [m/s] |")
-    print("|---|---|---|---|")
+    print("| t [s] | ms per step | rebuilds | max speed [m/s] | first steps, interleaved [ms per step] |")
+    print("|---|---|---|---|---|")
     while sim.t < args.t_end:
         builds, t0 = system.neighbours.n_builds, time.perf_counter()
         for _ in range(args.chunk):
             sim.advance()
         dt = time.perf_counter() - t0
         steps, wall = steps + args.chunk, wall + dt
-        first = first or args.chunk / dt
-        print(f"| {sim.t:.3f} | {dt / args.chunk * 1e3:.2f} | {system.neighbours.n_builds - builds} | {system.max_speed():.2f} |",
-              flush=True)
-    print(f"\nfirst {args.chunk} steps: {first * n:.3g} particle-steps/s; all {steps}: {steps / wall * n:.3g}; "
+        if first is None and steps >= args.first:
+            first = steps / wall
+        if early.step + args.slice > args.first:
+            early = Simulation(build_scene(case))
+        t0 = time.perf_counter()
+        for _ in range(args.slice):
+            early.advance()
+        de = time.perf_counter() - t0
+        early_steps, early_wall = early_steps + args.slice, early_wall + de
+        print(f"| {sim.t:.3f} | {dt / args.chunk * 1e3:.2f} | {system.neighbours.n_builds - builds} | {system.max_speed():.2f} "
+              f"| {de / args.slice * 1e3:.2f} |", flush=True)
+    print(f"\nfirst {args.first} steps: {first * n:.3g} particle-steps/s; all {steps}: {steps / wall * n:.3g}; "
           f"ratio {steps / wall / first:.3f}")
-
+    print(f"first {args.first} steps interleaved with the run ({early_steps} steps in slices of {args.slice}): "
+          f"{early_steps / early_wall * n:.3g} particle-steps/s; ratio {steps / wall / (early_steps / early_wall):.3f}")
 
 if __name__ == "__main__":
     main()

@@ -40,6 +40,7 @@ class SeriesRecorder:
 
     def __call__(self, sim) -> None:
         sys = sim.system
+        self.fluid_id = sys.fluid_id
         sys.ensure_fresh(sim.t)
         vmax = float(np.sqrt((sys.v[: sys.nf] ** 2).sum(1).max()))
         mach = vmax / sim.scene.c0
@@ -79,7 +80,8 @@ class Diagnostics:
         self.lower = np.array(scene.grid_lower)
         self.upper = np.array(scene.grid_upper)
         self.warned: dict[str, str] = {}
-        self.flagged = np.zeros(scene.n_fluid, bool)
+        self.flagged = np.zeros(scene.n_fluid, bool)  # in the build's particle order
+        self.fluid_id = np.arange(scene.n_fluid)  # the solver's, from the first check on (flag)
         self.dt_first = None
         self.checks = [check for c in components for check in c.checks()]
         # energy may only grow where something drives the flow; the energy of the others counts
@@ -109,15 +111,18 @@ class Diagnostics:
         return list(self.warned.values())
 
     def flag(self, mask: np.ndarray) -> None:
-        self.flagged |= mask
+        """Mark fluid particles (mask over the solver's current slots)."""
+        self.flagged[self.fluid_id[mask]] = True
 
     def fail(self, message: str, flagged: np.ndarray | None = None) -> None:
         if flagged is not None:
-            self.flagged = flagged
+            self.flagged = np.zeros_like(self.flagged)
+            self.flag(flagged)
         raise InstabilityError(message)
 
     def __call__(self, sim) -> None:
         sys = sim.system
+        self.fluid_id = sys.fluid_id
         nf = sys.nf
         at = f"at t = {sim.t:.6g} s (step {sim.step})"
         if count_nonfinite(sys.rho[:nf]) + count_nonfinite(sys.v[:nf].reshape(-1)):

@@ -35,11 +35,14 @@ def default_run_dir(case: Case) -> Path:
 
 
 def group_fields(sim: Simulation) -> dict[str, dict[str, np.ndarray]]:
+    """Each group's fields, the fluid's in the build's particle order (the solver reorders its slots)."""
     sys = sim.system
     out = {}
     for g in sim.scene.groups:
         sl = slice(g.start, g.stop)
         out[g.name] = {"x": sys.x[sl], "v": sys.v[sl], "rho": sys.rho[sl], "p": sys.p[sl]}
+        if g.start == 0 and g.stop == sys.nf:
+            out[g.name] = {key: sys.in_build_order(a) for key, a in out[g.name].items()}
     return out
 
 
@@ -105,22 +108,22 @@ class Progress:
 
 
 def write_diagnostic(run_dir: Path, record: RunRecord, sim: Simulation, flagged: np.ndarray) -> None:
-    """The state at failure, with the offending fluid particles marked: /diagnostic in run.h5 and
-    diagnostic_fluid.vtu (point data `flagged`) for ParaView."""
+    """The state at failure, with the offending fluid particles marked (flagged: in the build's
+    particle order, as everything written): /diagnostic in run.h5 and diagnostic_fluid.vtu (point
+    data `flagged`) for ParaView."""
     from .io.vtu import write_vtu
 
     sys = sim.system
-    nf = sys.nf
+    x, v, rho, p = (sys.in_build_order(a) for a in (sys.x, sys.v, sys.rho, sys.p))
     g = record.f.require_group("diagnostic")
     g.attrs["time"] = sim.t
     g.attrs["step"] = sim.step
-    for key, arr in (("x", sys.x[:nf]), ("v", sys.v[:nf]), ("rho", sys.rho[:nf]), ("p", sys.p[:nf]),
-                     ("flagged", flagged.astype(np.int8))):
+    for key, arr in (("x", x), ("v", v), ("rho", rho), ("p", p), ("flagged", flagged.astype(np.int8))):
         g.create_dataset(key, data=arr)
     record.flush()
-    write_vtu(run_dir / "diagnostic_fluid.vtu", np.nan_to_num(sys.x[:nf]),
-              {"pressure": np.nan_to_num(sys.p[:nf]), "density": np.nan_to_num(sys.rho[:nf]),
-               "velocity": np.nan_to_num(sys.v[:nf]), "flagged": flagged.astype(np.int8)})
+    write_vtu(run_dir / "diagnostic_fluid.vtu", np.nan_to_num(x),
+              {"pressure": np.nan_to_num(p), "density": np.nan_to_num(rho),
+               "velocity": np.nan_to_num(v), "flagged": flagged.astype(np.int8)})
 
 
 def _logger(run_dir: Path, console: bool) -> logging.Logger:

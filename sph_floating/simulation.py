@@ -12,6 +12,9 @@ from .errors import RunError
 from .integrator import SSPRK3, TimeStepControl
 from .solver import FluidSystem
 
+# steps between reorderings of the fluid's storage (solver.FluidSystem.reorder_fluid; docs/performance.md)
+REORDER_EVERY = 20
+
 
 class InstabilityError(RunError):
     """A run went unstable; the message names the likely cause and the fix."""
@@ -79,6 +82,9 @@ class Simulation:
     def advance(self) -> None:
         """One step, then the callbacks that are due (the benchmarks step with this too, so they time
         the loop `sphfloat run` runs)."""
+        if self.step % REORDER_EVERY == 0:
+            # by the step count, so that a resumed run reorders where the first one did (bit-for-bit resume)
+            self.system.reorder_fluid()
         self.dt = self.stepper.step(self.t, self._choose_dt)
         if not self.dt > 0.0:
             raise InstabilityError("time step collapsed to zero")

@@ -72,6 +72,32 @@ class FluidSystem:
             self.rates += comp.rates
         self.fresh = False  # rates belong to the current state
         self.n_evaluations = 0
+        # slot k of the fluid holds the build's particle fluid_id[k] (reorder_fluid moves them)
+        self.fluid_id = np.arange(nf)
+
+    def per_fluid_particle(self) -> list[np.ndarray]:
+        """Every array with a row per fluid particle that outlives an evaluation (the rates, and
+        what a step's later stages reuse), as views of its fluid rows."""
+        nf = self.nf
+        arrays = [self.x, self.v, self.rho, self.m, self.p, self.wall_acc, self.acc, self.drho, self.fluid_id]
+        arrays += [a for a in (self.wall_normal, self.grad_v, self.grad_rho) if a.shape[0] == nf]
+        return [a[:nf] for a in arrays]
+
+    def reorder_fluid(self) -> None:
+        """Store the fluid in the neighbour grid's cell order, so that neighbours lie near each other in
+        memory and the list fill meets its rows almost sorted, as the flow mixes the build's order.
+        Sums run in index order, so results change in their last bits only; fresh rates stay fresh.
+        Outputs, checkpoints and diagnostics name particles by fluid_id (in_build_order)."""
+        order = self.neighbours.grid.order(self.x[: self.nf])
+        for a in self.per_fluid_particle():
+            a[...] = a[order]
+        self.neighbours.valid = False  # the lists name slots
+
+    def in_build_order(self, a: np.ndarray) -> np.ndarray:
+        """Rows of a fluid array (a[:nf], current slots) in the build's particle order."""
+        out = np.empty_like(a[: self.nf])
+        out[self.fluid_id] = a[: self.nf]
+        return out
 
     def evaluate(self, t: float, within_step: bool = False) -> None:
         """The rates at the current state. within_step: an RK stage inside a step, which keeps what

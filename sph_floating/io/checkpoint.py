@@ -2,8 +2,9 @@
 fresh, schedules, step counter, and what each component hands over), written atomically to
 RUN_DIR/checkpoint.h5.
 
-Layout: attrs (t, step, ..., schedules and extra as JSON); datasets x, v, rho, p, wall_acc, acc,
-drho; a group per component with state: its arrays as datasets, the rest as JSON in attr `state`.
+Layout: attrs (t, step, ..., schedules and extra as JSON); datasets x, v, rho, p, m, wall_acc, acc,
+drho in the solver's slots and fluid_id (the build's index of each fluid slot); a group per
+component with state: its arrays as datasets, the rest as JSON in attr `state`.
 """
 
 from __future__ import annotations
@@ -18,6 +19,8 @@ import numpy as np
 from ..errors import CaseError
 
 NAME = "checkpoint.h5"
+# the particle arrays, in the solver's slots (fluid_id: which build particle each fluid slot holds)
+STATE = ("x", "v", "rho", "p", "m", "wall_acc", "acc", "drho", "fluid_id")
 
 
 def write_checkpoint(run_dir: Path, sim, schedules: dict[str, object], extra: dict,
@@ -36,7 +39,7 @@ def write_checkpoint(run_dir: Path, sim, schedules: dict[str, object], extra: di
         f.attrs["limiter_steps"] = json.dumps(sim.limiter_steps)
         f.attrs["schedules"] = json.dumps({k: s.count for k, s in schedules.items()})
         f.attrs["extra"] = json.dumps(extra)
-        for key in ("x", "v", "rho", "p", "wall_acc", "acc", "drho"):
+        for key in STATE:
             f[key] = getattr(sys, key)
         for name, state in components.items():
             if not state:
@@ -55,8 +58,10 @@ def read_checkpoint(run_dir: Path, sim, schedules: dict[str, object]) -> tuple[d
     path = Path(run_dir) / NAME
     sys = sim.system
     with h5py.File(path, "r") as f:
-        for key in ("x", "v", "rho", "p", "wall_acc", "acc", "drho"):
+        for key in STATE:
             arr = getattr(sys, key)
+            if key in ("m", "fluid_id") and key not in f:
+                continue  # written before the solver reordered its slots: the build's order and masses
             if arr.shape != f[key].shape:
                 raise CaseError(f"{path}: the checkpoint does not fit this case ({key} has shape {f[key].shape}, "
                                 f"the scene {arr.shape}); resume only with overrides of time.t_end")

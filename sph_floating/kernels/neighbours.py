@@ -23,20 +23,22 @@ SKIN = 0.2  # in units of h: list radius 2h + SKIN h (scripts/skin_scan.py, docs
 
 
 @njit(cache=True)
-def sort_into_cells(x, origin_x, origin_z, cell_size, ncx, ncz, cell_of, cell_start, cursor, sorted_index, sorted_x):
+def sort_into_cells(x, nf, origin_x, origin_z, cell_size, ncx, ncz, cell_of, cell_start, cursor, sorted_index, sorted_x):
     """cell_start[c]:cell_start[c+1] indexes sorted_index (and sorted_x, the positions in that
-    order, so that a walk reads memory in sequence) for the particles of cell c."""
+    order, so that a walk reads memory in sequence) for the fluid particles (index < nf) of cell c,
+    cell_start[ncell + c]:cell_start[ncell + c + 1] for its boundary particles: a walk meets the
+    fluid first and the boundary last, as rows list them. Stable: a cell lists by index."""
     n = x.shape[0]
     ncell = ncx * ncz
-    for c in range(ncell + 1):
+    for c in range(2 * ncell + 1):
         cell_start[c] = 0
     for i in range(n):
         cx = min(max(int(np.floor((x[i, 0] - origin_x) / cell_size)), 0), ncx - 1)
         cz = min(max(int(np.floor((x[i, 1] - origin_z) / cell_size)), 0), ncz - 1)
-        c = cz * ncx + cx
+        c = cz * ncx + cx + (ncell if i >= nf else 0)
         cell_of[i] = c
         cell_start[c + 1] += 1
-    for c in range(ncell):
+    for c in range(2 * ncell):
         cell_start[c + 1] += cell_start[c]
         cursor[c] = cell_start[c]
     for i in range(n):
@@ -58,9 +60,9 @@ def fill_neighbour_list(xq, particles, nf, radius, origin_x, origin_z, cell_size
     candidates than 3 x 3 cells of the radius: 25/4 against 9 radius^2); cells c and c+1 are
     adjacent in sorted order, so each of the 5 cell rows is one range.
     Stops a row at the array's width: the caller checks n_nbr against it."""
-    n = sorted_index.shape[0]
     cap = nbr.shape[1]
     r2max = radius * radius
+    ncell = ncx * ncz
     for kq in prange(xq.shape[0]):
         # particles are visited in cell order: neighbouring queries read the same cells
         q = np.int64(kq)
@@ -68,24 +70,26 @@ def fill_neighbour_list(xq, particles, nf, radius, origin_x, origin_z, cell_size
             q = sorted_index[kq]
         px = xq[q, 0]
         pz = xq[q, 1]
-        lim = n if (particles and q < nf) else nf
         me = q if particles else -1
         cx = min(max(int(np.floor((px - origin_x) / cell_size)), 0), ncx - 1)
         cz = min(max(int(np.floor((pz - origin_z) / cell_size)), 0), ncz - 1)
+        # the fluid's cells, then (fluid rows only) the boundary's: rows come out nearly sorted
+        # where the fluid is stored in cell order (solver.FluidSystem.reorder_fluid)
         w = 0
-        for gz in range(max(cz - 2, 0), min(cz + 3, ncz)):
-            if w == cap:
-                break
-            row = gz * ncx
-            for k in range(cell_start[row + max(cx - 2, 0)], cell_start[row + min(cx + 3, ncx)]):
-                dx = px - sorted_x[k, 0]
-                dz = pz - sorted_x[k, 1]
-                j = sorted_index[k]
-                # branch-free append: always write, advance only on a hit
-                nbr[q, w] = j
-                w += int(dx * dx + dz * dz < r2max and j < lim and j != me)
+        for part in range(1 + int(particles and q < nf)):
+            for gz in range(max(cz - 2, 0), min(cz + 3, ncz)):
                 if w == cap:
                     break
+                row = gz * ncx + part * ncell
+                for k in range(cell_start[row + max(cx - 2, 0)], cell_start[row + min(cx + 3, ncx)]):
+                    dx = px - sorted_x[k, 0]
+                    dz = pz - sorted_x[k, 1]
+                    j = sorted_index[k]
+                    # branch-free append: always write, advance only on a hit
+                    nbr[q, w] = j
+                    w += int(dx * dx + dz * dz < r2max and j != me)
+                    if w == cap:
+                        break
         n_nbr[q] = w
         # insertion sort (rows are short): the summation order is the index order
         for a in range(1, w):
@@ -109,22 +113,33 @@ def max_displacement(x, x_ref):
 
 
 class CellGrid:
-    """A fixed grid over the scene's box with preallocated cell-list arrays."""
+    """A fixed grid over the scene's box with preallocated cell-list arrays (fluid particles are
+    0..n_fluid-1, the boundary's after them)."""
 
-    def __init__(self, lower, upper, cell_size, n_particles):
+    def __init__(self, lower, upper, cell_size, n_particles, n_fluid):
         self.origin = (float(lower[0]), float(lower[1]))
         self.cell_size = float(cell_size)
+        self.nf = int(n_fluid)
         self.ncx = max(1, int(np.ceil((upper[0] - lower[0]) / cell_size)))
         self.ncz = max(1, int(np.ceil((upper[1] - lower[1]) / cell_size)))
         self.cell_of = np.empty(n_particles, np.int64)
-        self.cell_start = np.zeros(self.ncx * self.ncz + 1, np.int64)
-        self.cursor = np.zeros(self.ncx * self.ncz, np.int64)
+        self.cell_start = np.zeros(2 * self.ncx * self.ncz + 1, np.int64)
+        self.cursor = np.zeros(2 * self.ncx * self.ncz, np.int64)
         self.sorted_index = np.empty(n_particles, np.int64)
         self.sorted_x = np.empty((n_particles, 2))
 
     def update(self, x):
-        sort_into_cells(x, self.origin[0], self.origin[1], self.cell_size, self.ncx, self.ncz,
+        sort_into_cells(x, self.nf, self.origin[0], self.origin[1], self.cell_size, self.ncx, self.ncz,
                         self.cell_of, self.cell_start, self.cursor, self.sorted_index, self.sorted_x)
+
+    def order(self, x) -> np.ndarray:
+        """The permutation that lists points x cell by cell (row-major cells, stably), with
+        buffers of its own: the grid's sort is left as it is."""
+        n = len(x)
+        order = np.empty(n, np.int64)
+        sort_into_cells(x, n, self.origin[0], self.origin[1], self.cell_size, self.ncx, self.ncz, np.empty(n, np.int64),
+                        np.zeros_like(self.cell_start), np.zeros_like(self.cursor), order, np.empty((n, 2)))
+        return order
 
     @property
     def args(self):
@@ -143,7 +158,7 @@ class NeighbourList:
         self.radius = 2.0 * self.h + self.skin
         # 5 x 5 cells of half the list radius reach the radius: a later query point still finds
         # every source within 2h (|x_q - x_j(built)| < 2h + skin/2)
-        self.grid = CellGrid(lower, upper, 0.5 * self.radius, n_particles)
+        self.grid = CellGrid(lower, upper, 0.5 * self.radius, n_particles, n_fluid)
         self.x_built = np.empty((n_particles, 2))
         self.nbr = np.empty((n_particles, 32), np.int32)
         self.n_nbr = np.zeros(n_particles, np.int64)

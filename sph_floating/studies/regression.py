@@ -25,5 +25,9 @@ def run_reference(case_file: str | Path) -> dict[str, np.ndarray]:
     sim = Simulation(build_scene(load_case(case_file, REFERENCE_OVERRIDES)))
     sim.run()
     sys = sim.system
-    return {"x": sys.x.copy(), "v": sys.v.copy(), "rho": sys.rho.copy(), "t": np.array(sim.t),
+
+    def in_build_order(a):
+        return np.concatenate([sys.in_build_order(a), a[sys.nf:]])
+
+    return {"x": in_build_order(sys.x), "v": in_build_order(sys.v), "rho": in_build_order(sys.rho), "t": np.array(sim.t),
             "steps": np.array(sim.step)}

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from sph_floating.cli import main
+from sph_floating.simulation import REORDER_EVERY
 
 from ..conftest import CASES
 
@@ -44,7 +45,16 @@ def _compare(tmp_path, case, extra=(), after_part=None):
 
 
 def test_resume_is_bit_for_bit(tmp_path):
-    _compare(tmp_path, CASES / "dam_break.yaml")
+    """Also across the solver's reorderings of its fluid slots: the checkpoint holds a reordered
+    state, and the resumed part reorders again."""
+    def reordered_before_and_after(part):
+        with h5py.File(part / "checkpoint.h5") as f:
+            slots, step = f["fluid_id"][:], int(f.attrs["step"])
+        assert not np.array_equal(slots, np.arange(len(slots)))
+        resumed_to = json.loads((tmp_path / "full" / "summary.json").read_text())["steps"]
+        assert step // REORDER_EVERY < resumed_to // REORDER_EVERY
+
+    _compare(tmp_path, CASES / "dam_break.yaml", after_part=reordered_before_and_after)
 
 
 def test_resume_with_a_body_is_bit_for_bit(tmp_path):
