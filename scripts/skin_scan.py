@@ -2,9 +2,10 @@
 """Neighbour-list skin against wall time: the dam break of scripts/bench_peers.py (to 0.365 s) and
 the main job (cases/wedge.yaml), each skin in turn, in this process (numba cache warm).
 
-    python scripts/skin_scan.py [--skins 0.1 0.2 0.3 0.4] [--cases dam_break wedge]
-Prints, per case and skin (in units of h): wall time of the time loop, steps, list rebuilds and
-particle-steps per second. A larger skin rebuilds less often but walks longer lists. Run it alone:
+    python scripts/skin_scan.py [--skins 0.1 0.2 0.3 0.4] [--fast-skins 0.5] [--cases dam_break wedge]
+Prints, per case and skin pair (in units of h: the pair margin of two particles at rest, and of
+two at the largest speed, kernels/neighbours.py): wall time of the time loop, steps, list rebuilds
+and particle-steps per second. A larger skin rebuilds less often but walks longer lists. Run it alone:
 on 2 cores any other process slows numba's parallel loops many times over.
 """
 
@@ -45,15 +46,18 @@ def time_loop(case_file: Path, overrides: list[str]) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--skins", nargs="+", type=float, default=[0.1, 0.2, 0.3, 0.4])
+    ap.add_argument("--fast-skins", nargs="+", type=float, default=[neighbours.FAST_SKIN])
     ap.add_argument("--cases", nargs="+", choices=list(CASES), default=list(CASES))
     args = ap.parse_args()
-    print("| case | skin [h] | wall [s] | steps | rebuilds | particle-steps/s |")
-    print("|---|---|---|---|---|---|")
+    print("| case | skin [h] | fast skin [h] | wall [s] | steps | rebuilds | particle-steps/s |")
+    print("|---|---|---|---|---|---|---|")
     for name in args.cases:
         for skin in args.skins:
-            neighbours.SKIN = skin
-            r = time_loop(*CASES[name])
-            print(f"| {name} | {skin:g} | {r['wall']:.1f} | {r['steps']} | {r['builds']} | {r['pss']:.3g} |", flush=True)
+            for fast in args.fast_skins:
+                neighbours.SKIN, neighbours.FAST_SKIN = skin, fast
+                r = time_loop(*CASES[name])
+                print(f"| {name} | {skin:g} | {max(fast, skin):g} | {r['wall']:.1f} | {r['steps']} | {r['builds']} "
+                      f"| {r['pss']:.3g} |", flush=True)
 
 
 if __name__ == "__main__":

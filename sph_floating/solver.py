@@ -107,7 +107,7 @@ class FluidSystem:
         s, nf = self.scene, self.nf
         for comp in self.components:
             comp.place(t, self)
-        self.neighbours.update(self.x)
+        self.neighbours.update(self.x, self.v)
         if self.clip_tension:
             # a projection of the state (each RK stage is evaluated here before it is used)
             np.maximum(self.rho[:nf], s.rho0, out=self.rho[:nf])
@@ -142,7 +142,7 @@ class FluidSystem:
         out = np.zeros(len(points))
         wsum = np.zeros(len(points))
         fk.extrapolate_pressure(np.ascontiguousarray(points), np.ascontiguousarray(accelerations), 0,
-                                *self.neighbours.for_points(self.x, points), self.x, self.rho, self.p, self.scene.h,
+                                *self.neighbours.for_points(self.x, points, self.v), self.x, self.rho, self.p, self.scene.h,
                                 self.kernel, *self.gravity, out, wsum)
         return out, wsum
 
@@ -153,7 +153,8 @@ class FluidSystem:
         n = len(points)
         floor = self.surface_wsum_floor if wsum_floor is None else wsum_floor
         p0, r, wsum = np.zeros(n), np.zeros((n, 2)), np.zeros(n)
-        fk.extrapolation_terms(np.ascontiguousarray(points), 0, *self.neighbours.for_points(self.x, points), self.x, self.rho,
+        lists = self.neighbours.for_points(self.x, points, self.v)
+        fk.extrapolation_terms(np.ascontiguousarray(points), 0, *lists, self.x, self.rho,
                                self.p, self.scene.h, self.kernel, *self.gravity, floor, p0, r, wsum)
         return p0, r, wsum
 

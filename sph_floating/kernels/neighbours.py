@@ -1,12 +1,16 @@
 """Neighbour lists: a cell grid sorted by counting sort, and per-particle Verlet lists built on it.
 
 The one cell walk of the code is in `fill_neighbour_list`. Every pair kernel walks the
-lists it builds: row i holds, in increasing index order, the particles that were within
-2h + skin of particle i when the list was built. While no particle has moved more than skin/2
-since then, every pair now closer than 2h is in the list (|x_ij| < 2h implies
-|x_ij(built)| < 2h + skin), so a list serves several RK stages and steps; kernels still test
-r < 2h. Rows are sorted so that sums run in index order whenever the list was built: results do
-not depend on when it was rebuilt (bit-for-bit resume).
+lists it builds: row i holds, in increasing index order, the particles j that were within
+2h + m_i + m_j of particle i when the list was built, m the particles' margins. While no
+particle has moved further than its margin since then, every pair now closer than 2h is in the
+list (|x_ij| < 2h implies |x_ij(built)| < 2h + m_i + m_j), so a list serves several RK stages
+and steps; kernels still test r < 2h. Margins follow the speed at the build, m_i =
+clip(m_fast |v_i| / |v|max, m_rest, m_fast): every particle then takes at least m_fast / |v|max
+to use its margin up, where one margin for all would last m_rest / |v|max, set by the fastest few
+(a jet, a splash) while the slow bulk pays for long rows. Rows are sorted so that sums run in
+index order whenever the list was built: results do not depend on when it was rebuilt
+(bit-for-bit resume), nor on the margins.
 
 Who sees whom: a fluid particle lists every particle (fluid and boundary); a boundary particle
 and an outside point (body surface points, gauges) list fluid particles only.
@@ -19,7 +23,10 @@ reports them).
 import numpy as np
 from numba import njit, prange
 
-SKIN = 0.2  # in units of h: list radius 2h + SKIN h (scripts/skin_scan.py, docs/performance.md)
+# pair margins m_i + m_j in units of h: two particles at rest, two at the largest speed
+# (scripts/skin_scan.py, docs/performance.md)
+SKIN = 0.2
+FAST_SKIN = 0.5
 
 
 @njit(cache=True)
@@ -51,17 +58,17 @@ def sort_into_cells(x, nf, origin_x, origin_z, cell_size, ncx, ncz, cell_of, cel
 
 
 @njit(parallel=True, cache=True)
-def fill_neighbour_list(xq, particles, nf, radius, origin_x, origin_z, cell_size, ncx, ncz,
+def fill_neighbour_list(xq, particles, nf, reach, margin, origin_x, origin_z, cell_size, ncx, ncz,
                         cell_start, sorted_index, sorted_x, nbr, n_nbr):
-    """Row q of nbr: the sources within `radius` of xq[q], ascending; n_nbr[q] their number.
+    """Row q of nbr: the sources j within reach + margin[q] + margin[j] of xq[q] (an outside point
+    has no margin of its own), ascending; n_nbr[q] their number.
     particles: xq are the particles themselves (q = particle index; fluid rows list every
     particle, boundary rows the fluid; none lists itself); else outside points (rows list the
-    fluid). Cells are radius / 2 wide, so the sources are in the 5 x 5 cells around q (fewer
-    candidates than 3 x 3 cells of the radius: 25/4 against 9 radius^2); cells c and c+1 are
+    fluid). Cells are half the largest such distance wide, so the sources are in the 5 x 5 cells
+    around q (fewer candidates than 3 x 3 cells of that distance: 25/4 against 9 d^2); cells c and c+1 are
     adjacent in sorted order, so each of the 5 cell rows is one range.
     Stops a row at the array's width: the caller checks n_nbr against it."""
     cap = nbr.shape[1]
-    r2max = radius * radius
     ncell = ncx * ncz
     for kq in prange(xq.shape[0]):
         # particles are visited in cell order: neighbouring queries read the same cells
@@ -71,6 +78,7 @@ def fill_neighbour_list(xq, particles, nf, radius, origin_x, origin_z, cell_size
         px = xq[q, 0]
         pz = xq[q, 1]
         me = q if particles else -1
+        reach_q = reach + (margin[q] if particles else 0.0)
         cx = min(max(int(np.floor((px - origin_x) / cell_size)), 0), ncx - 1)
         cz = min(max(int(np.floor((pz - origin_z) / cell_size)), 0), ncz - 1)
         # the fluid's cells, then (fluid rows only) the boundary's: rows come out nearly sorted
@@ -85,9 +93,10 @@ def fill_neighbour_list(xq, particles, nf, radius, origin_x, origin_z, cell_size
                     dx = px - sorted_x[k, 0]
                     dz = pz - sorted_x[k, 1]
                     j = sorted_index[k]
+                    r = reach_q + margin[j]
                     # branch-free append: always write, advance only on a hit
                     nbr[q, w] = j
-                    w += int(dx * dx + dz * dz < r2max and j != me)
+                    w += int(dx * dx + dz * dz < r * r and j != me)
                     if w == cap:
                         break
         n_nbr[q] = w
@@ -102,14 +111,25 @@ def fill_neighbour_list(xq, particles, nf, radius, origin_x, origin_z, cell_size
 
 
 @njit(parallel=True, cache=True)
-def max_displacement(x, x_ref):
-    """max_i |x_i - x_ref_i|."""
-    best = 0.0
+def margins_used_up(x, x_ref, margin):
+    """Whether some particle has moved further than its margin: |x_i - x_ref_i| > margin_i."""
+    worst = -1.0
     for i in prange(x.shape[0]):
         dx = x[i, 0] - x_ref[i, 0]
         dz = x[i, 1] - x_ref[i, 1]
-        best = max(best, dx * dx + dz * dz)
-    return np.sqrt(best)
+        worst = max(worst, dx * dx + dz * dz - margin[i] * margin[i])
+    return worst > 0.0
+
+
+@njit(parallel=True, cache=True)
+def speed_margins(v, rest, fast, margin):
+    """margin_i = clip(fast |v_i| / |v|max, rest, fast) (module docstring)."""
+    vmax2 = 0.0
+    for i in prange(v.shape[0]):
+        vmax2 = max(vmax2, v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1])
+    scale = fast / np.sqrt(vmax2) if vmax2 > 0.0 else 0.0
+    for i in prange(v.shape[0]):
+        margin[i] = min(max(scale * np.sqrt(v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1]), rest), fast)
 
 
 class CellGrid:
@@ -149,26 +169,32 @@ class CellGrid:
 
 
 class NeighbourList:
-    """Verlet lists of all particles (module docstring), rebuilt when a particle has moved more
-    than skin/2 since the last build."""
+    """Verlet lists of all particles with margins by speed (module docstring), rebuilt when a
+    particle has moved further than its margin since the last build."""
 
-    def __init__(self, lower, upper, h, n_particles, n_fluid, skin=None):
+    def __init__(self, lower, upper, h, n_particles, n_fluid, skin=None, fast_skin=None):
         self.h, self.nf = float(h), int(n_fluid)
-        self.skin = (SKIN if skin is None else skin) * self.h
-        self.radius = 2.0 * self.h + self.skin
-        # 5 x 5 cells of half the list radius reach the radius: a later query point still finds
-        # every source within 2h (|x_q - x_j(built)| < 2h + skin/2)
-        self.grid = CellGrid(lower, upper, 0.5 * self.radius, n_particles, n_fluid)
+        self.rest_margin = 0.5 * (SKIN if skin is None else skin) * self.h
+        self.fast_margin = max(self.rest_margin, 0.5 * (FAST_SKIN if fast_skin is None else fast_skin) * self.h)
+        self.radius = 2.0 * self.h + 2.0 * self.rest_margin  # the list radius of two particles at rest
+        # 5 x 5 cells of half the largest list radius reach it (and an outside point, listing the
+        # sources within 2h + m_j of their built positions, finds every source now within 2h)
+        self.grid = CellGrid(lower, upper, self.h + self.fast_margin, n_particles, n_fluid)
         self.x_built = np.empty((n_particles, 2))
+        self.margin = np.full(n_particles, self.rest_margin)
         self.nbr = np.empty((n_particles, 32), np.int32)
         self.n_nbr = np.zeros(n_particles, np.int64)
         self.valid = False
         self.n_builds = 0
 
-    def update(self, x) -> bool:
-        """Rebuild if the lists may miss a pair; True if rebuilt."""
-        if self.valid and max_displacement(x, self.x_built) <= 0.5 * self.skin:
+    def update(self, x, v=None) -> bool:
+        """Rebuild if the lists may miss a pair, with margins by the speeds v (none: at rest); True if rebuilt."""
+        if self.valid and not margins_used_up(x, self.x_built, self.margin):
             return False
+        if v is None:
+            self.margin[:] = self.rest_margin
+        else:
+            speed_margins(v, self.rest_margin, self.fast_margin, self.margin)
         self.grid.update(x)
         self.nbr, self.n_nbr = self._fill(x, True, self.nbr, self.n_nbr)
         self.x_built[...] = x
@@ -176,16 +202,16 @@ class NeighbourList:
         self.n_builds += 1
         return True
 
-    def for_points(self, x, points):
-        """(nbr, n_nbr) of outside points against the fluid of particles at x."""
-        self.update(x)
+    def for_points(self, x, points, v=None):
+        """(nbr, n_nbr) of outside points against the fluid of particles at x (moving at v)."""
+        self.update(x, v)
         points = np.ascontiguousarray(points, dtype=np.float64)
         return self._fill(points, False, np.empty((len(points), self.nbr.shape[1]), np.int32),
                           np.zeros(len(points), np.int64))
 
     def _fill(self, xq, particles, nbr, n_nbr):
         while True:
-            fill_neighbour_list(xq, particles, self.nf, self.radius, *self.grid.args, nbr, n_nbr)
+            fill_neighbour_list(xq, particles, self.nf, 2.0 * self.h, self.margin, *self.grid.args, nbr, n_nbr)
             if len(n_nbr) == 0 or n_nbr.max() < nbr.shape[1]:
                 return nbr, n_nbr
             nbr = np.empty((len(xq), 2 * nbr.shape[1]), np.int32)  # a row was full: widen, refill

@@ -5,7 +5,7 @@ import pytest
 from numba import njit
 
 from sph_floating.kernels import fluid as fk
-from sph_floating.kernels.neighbours import SKIN, NeighbourList, neighbour_pairs_count
+from sph_floating.kernels.neighbours import FAST_SKIN, SKIN, NeighbourList, neighbour_pairs_count
 from sph_floating.kernels.smoothing import KERNELS, kernel_dwdr, kernel_gradient_factor, kernel_w
 
 
@@ -112,6 +112,33 @@ def test_neighbour_lists_equal_brute_force_and_survive_moves_below_half_the_skin
     moved[0] += [0.51 * SKIN * h, 0.0]
     assert lists.update(moved)
     assert _listed(lists, moved, lists.radius) == _pairs_within(moved, lists.radius, nf)
+
+
+def test_margins_follow_the_speed_and_keep_every_pair_within_2h():
+    """A fast jet over slow fluid: the jet's particles keep larger margins. Each moved by just
+    under its own margin (the jet by 2.5 times the slow fluid's): no rebuild, and every pair within
+    2h still listed; one slow particle past its margin rebuilds."""
+    rng = np.random.default_rng(3)
+    x = rng.uniform([0.0, 0.0], [1.0, 0.6], size=(1500, 2))
+    h, nf = 0.02, 1200
+    v = np.zeros_like(x)
+    jet = (x[:, 1] > 0.3) & (np.arange(len(x)) < nf)
+    v[jet] = [4.0, 0.0]
+    v[~jet & (np.arange(len(x)) < nf)] = [0.4, 0.0]
+    lists = NeighbourList((-0.2, -0.2), (1.2, 0.8), h, len(x), nf)
+    assert lists.update(x, v)
+    assert lists.margin[jet].min() == pytest.approx(0.5 * FAST_SKIN * h)
+    assert lists.margin[~jet].max() == pytest.approx(0.5 * SKIN * h)
+    step = rng.normal(size=x.shape)
+    step *= (0.999 * lists.margin / np.linalg.norm(step, axis=1))[:, None]
+    step[jet] = np.abs(step[jet])  # the jet runs into the slow fluid's rows
+    moved = np.ascontiguousarray(x + step)
+    assert not lists.update(moved, v)
+    assert _listed(lists, moved, 2 * h) == _pairs_within(moved, 2 * h, nf)
+    slow = int(np.nonzero(~jet)[0][0])
+    moved[slow] += [1.01 * lists.margin[slow], 0.0]
+    assert lists.update(moved, v)
+    assert _listed(lists, moved, 2 * h) == _pairs_within(moved, 2 * h, nf)
 
 
 def test_neighbour_lists_widen_when_a_row_is_full():
