@@ -40,7 +40,6 @@ class SeriesRecorder:
 
     def __call__(self, sim) -> None:
         sys = sim.system
-        self.fluid_id = sys.fluid_id
         sys.ensure_fresh(sim.t)
         vmax = float(np.sqrt((sys.v[: sys.nf] ** 2).sum(1).max()))
         mach = vmax / sim.scene.c0

@@ -123,13 +123,15 @@ def margins_used_up(x, x_ref, margin):
 
 @njit(parallel=True, cache=True)
 def speed_margins(v, rest, fast, margin):
-    """margin_i = clip(fast |v_i| / |v|max, rest, fast) (module docstring)."""
+    """margin_i = clip(fast |v_i| / |v|max, rest, fast) (module docstring); rest where a speed is
+    not finite (the health checks stop such a run)."""
     vmax2 = 0.0
     for i in prange(v.shape[0]):
         vmax2 = max(vmax2, v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1])
-    scale = fast / np.sqrt(vmax2) if vmax2 > 0.0 else 0.0
+    scale = fast / np.sqrt(vmax2) if 0.0 < vmax2 < np.inf else 0.0
     for i in prange(v.shape[0]):
-        margin[i] = min(max(scale * np.sqrt(v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1]), rest), fast)
+        m = scale * np.sqrt(v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1])
+        margin[i] = min(m, fast) if m > rest else rest
 
 
 class CellGrid:
