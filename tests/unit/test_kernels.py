@@ -96,7 +96,7 @@ def test_neighbour_lists_equal_brute_force_and_survive_moves_below_half_the_skin
     assert np.array_equal(np.sort(lists.grid.sorted_index), np.arange(len(x)))
     assert _listed(lists, x, lists.radius) == _pairs_within(x, lists.radius, nf)
     assert neighbour_pairs_count(x, h, *lists.args) == len(_pairs_within(x, 2 * h, nf))
-    # moved by just under skin/2: no rebuild, and every pair now within 2h is still listed
+    # moved by just under skin/2 (the margin of a particle at rest): no rebuild, and every pair now within 2h is still listed
     step = rng.normal(size=x.shape)
     step *= 0.499 * SKIN * h / np.linalg.norm(step, axis=1).max()
     moved = np.ascontiguousarray(x + step)
@@ -108,7 +108,7 @@ def test_neighbour_lists_equal_brute_force_and_survive_moves_below_half_the_skin
     for q, pt in enumerate(points):
         near = np.nonzero(np.sum((moved[:nf] - pt) ** 2, axis=1) < 4 * h * h)[0]
         assert set(near) <= set(nbr[q, : n_nbr[q]])
-    # a move beyond skin/2 rebuilds
+    # a move beyond skin/2 (that margin) rebuilds
     moved[0] += [0.51 * SKIN * h, 0.0]
     assert lists.update(moved)
     assert _listed(lists, moved, lists.radius) == _pairs_within(moved, lists.radius, nf)
