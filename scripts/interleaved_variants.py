@@ -20,15 +20,15 @@ import time
 from collections import Counter
 from pathlib import Path
 
+from throughput_over_run import DAM_BREAK as DAM_BREAK_OVERRIDES  # scripts/, beside this one
+
 from sph_floating import simulation
 from sph_floating.build import build_scene
 from sph_floating.case.loading import load_case
 from sph_floating.kernels.neighbours import NeighbourList
 
 ROOT = Path(__file__).resolve().parents[1]
-DAM_BREAK = ["tank.length=4.0", "tank.height=4.0", "fluid.blocks=[{x: [0.0, 1.0], z: [0.0, 2.0]}]",
-             "fluid.sound_speed=62.64", "numerics.dx=0.01", "numerics.viscosity_alpha=0.1", "time.output_every=0.02",
-             "time.t_end=0.7"]
+DAM_BREAK = DAM_BREAK_OVERRIDES + ["time.t_end=0.7"]
 
 
 def variant(case, spec: str) -> simulation.Simulation:
