@@ -3,6 +3,7 @@
 Particles 0..nf-1 are fluid, nf..n-1 boundary (tank walls, piston, bodies). Boundary
 particles carry the velocity and acceleration of the wall they belong to. Every pair loop is
 `for k in range(n_nbr[i]): j = nbr[i, k]` with the distance test r < 2h (lists reach 2h + skin).
+A fluid row lists the fluid above i, then the walls; a boundary row lists the fluid.
 """
 
 import numba
@@ -211,14 +212,10 @@ def fluid_rates(nf, x, v, rho, p, m, h, kernel, alpha, eta, c0, gx, gz, nbr, n_n
                     nwz /= nn
                 wall_normal[i, 0] = nwx
                 wall_normal[i, 1] = nwz
-            # rows are ascending: j < i was done from row j; the pairs within 2h are gathered
-            # first without a branch, so the pair loop below runs over them only
-            n_row = n_nbr[i]
-            k0 = 0
-            while k0 < n_row and nbr[i, k0] < i:
-                k0 += 1
+            # the row holds j > i only (j < i was done from row j); the pairs within 2h are
+            # gathered first without a branch, so the pair loop below runs over them only
             n_in = 0
-            for k in range(k0, n_row):
+            for k in range(n_nbr[i]):
                 j = nbr[i, k]
                 dx = px - x[j, 0]
                 dz = pz - x[j, 1]
@@ -322,8 +319,8 @@ def renormalised_gradient(nf, x, field, rho, m, h, kernel, nbr, n_nbr, grad, par
             s1z = 0.0
             for k in range(n_nbr[i]):
                 j = nbr[i, k]
-                if j <= i or j >= nf:
-                    continue  # rows ascending: j < i was done from row j; walls are not in it
+                if j >= nf:
+                    break  # the walls end the row (which holds j > i only: j < i was done from row j)
                 dx = px - x[j, 0]
                 dz = pz - x[j, 1]
                 r2 = dx * dx + dz * dz

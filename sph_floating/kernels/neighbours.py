@@ -12,8 +12,10 @@ to use its margin up, where one margin for all would last m_rest / |v|max, set b
 index order whenever the list was built: results do not depend on when it was rebuilt
 (bit-for-bit resume), nor on the margins.
 
-Who sees whom: a fluid particle lists every particle (fluid and boundary); a boundary particle
-and an outside point (body surface points, gauges) list fluid particles only.
+Who sees whom: a fluid particle i lists the fluid particles j > i and every boundary particle
+(the pair kernels take each fluid pair once, from its lower index: the other half of a row would
+only be skipped); a boundary particle and an outside point (body surface points, gauges) list
+every fluid particle.
 
 The grid spans a fixed box; a particle outside it is clipped into the border cell (the distance
 test stays exact, such particles only miss neighbours beyond the box; the escape diagnostic
@@ -62,9 +64,9 @@ def fill_neighbour_list(xq, particles, nf, reach, margin, origin_x, origin_z, ce
                         cell_start, sorted_index, sorted_x, nbr, n_nbr):
     """Row q of nbr: the sources j within reach + margin[q] + margin[j] of xq[q] (an outside point
     has no margin of its own), ascending; n_nbr[q] their number.
-    particles: xq are the particles themselves (q = particle index; fluid rows list every
-    particle, boundary rows the fluid; none lists itself); else outside points (rows list the
-    fluid). Cells are half the largest such distance wide, so the sources are in the 5 x 5 cells
+    particles: xq are the particles themselves (q = particle index; fluid rows list the fluid
+    above q and every boundary particle, boundary rows the fluid); else outside points (rows list
+    the fluid). Cells are half the largest such distance wide, so the sources are in the 5 x 5 cells
     around q (fewer candidates than 3 x 3 cells of that distance: 25/4 against 9 d^2); cells c and c+1 are
     adjacent in sorted order, so each of the 5 cell rows is one range.
     Stops a row at the array's width: the caller checks n_nbr against it."""
@@ -77,7 +79,7 @@ def fill_neighbour_list(xq, particles, nf, reach, margin, origin_x, origin_z, ce
             q = sorted_index[kq]
         px = xq[q, 0]
         pz = xq[q, 1]
-        me = q if particles else -1
+        above = q if (particles and q < nf) else -1  # sources j > above
         reach_q = reach + (margin[q] if particles else 0.0)
         cx = min(max(int(np.floor((px - origin_x) / cell_size)), 0), ncx - 1)
         cz = min(max(int(np.floor((pz - origin_z) / cell_size)), 0), ncz - 1)
@@ -96,7 +98,7 @@ def fill_neighbour_list(xq, particles, nf, reach, margin, origin_x, origin_z, ce
                     r = reach_q + margin[j]
                     # branch-free append: always write, advance only on a hit
                     nbr[q, w] = j
-                    w += int(dx * dx + dz * dz < r * r and j != me)
+                    w += int(dx * dx + dz * dz < r * r and j > above)
                     if w == cap:
                         break
         n_nbr[q] = w

@@ -66,12 +66,12 @@ def test_kernel_derivative_matches_finite_difference_and_gradient_is_odd(name):
 
 
 def _pairs_within(x, radius, nf=None):
-    """Brute-force set of ordered pairs (i, j), i != j, closer than radius; rows of boundary
-    particles (i >= nf) list fluid only."""
+    """Brute-force set of the pairs (i, j) closer than radius that row i lists: a fluid row the
+    fluid j > i and every boundary particle, a boundary row (i >= nf) every fluid particle."""
     nf = len(x) if nf is None else nf
     d2 = ((x[:, None, :] - x[None, :, :]) ** 2).sum(-1)
     close = d2 < radius * radius
-    np.fill_diagonal(close, False)
+    close[:nf, :nf] = np.triu(close[:nf, :nf], 1)
     close[nf:, nf:] = False
     return {(int(i), int(j)) for i, j in zip(*np.nonzero(close))}
 
